@@ -1,0 +1,96 @@
+"""flightdyn: linear aircraft dynamic stability for teaching.
+
+Follows the course notes chapter "Dynamic Stability": standard atmosphere,
+aircraft data, dimensional derivatives (Tables 5.1, 5.2), plant matrices
+(Eqs. 5.41-5.47, 5.82-5.86), modes and their approximations. Units are the
+notes' own: ft, s, slug, lbf, rad.
+
+>>> import flightdyn as fd
+>>> fc = fd.load_aircraft("b747").condition(2)
+>>> [m.name for m in fd.modes(fd.longitudinal(fc))]
+['short period', 'phugoid']
+"""
+
+from .aircraft import (
+    COEFFICIENTS,
+    LATERAL_COEFFICIENTS,
+    LONGITUDINAL_COEFFICIENTS,
+    Aircraft,
+    FlightCondition,
+    available_aircraft,
+    load_aircraft,
+)
+from .approximations import (
+    Approximation,
+    Comparison,
+    approximation_table,
+    bairstow,
+    compare,
+    dutch_roll_approximation,
+    lanchester_phugoid,
+    phugoid_approximation,
+    roll_approximation,
+    short_period_approximation,
+    spiral_approximation,
+)
+from .atmosphere import G0, Atmosphere, atmosphere
+from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
+from .errors import DataError, FlightdynError, InputError
+from .modes import (
+    Mode,
+    characteristic_polynomial,
+    cycles_to_damp,
+    damping_case,
+    damping_ratio_and_frequency,
+    eigen,
+    mode_from_eigenvalue,
+    modes,
+    period,
+    second_order_roots,
+    time_to_damp,
+)
+from .report import (
+    format_comparisons,
+    format_derivatives,
+    format_matrix,
+    format_mode_table,
+    format_polynomial,
+    format_roots,
+    mode_table_html,
+    modes_json,
+)
+from .statespace import (
+    StateSpace,
+    lateral,
+    lateral_implicit,
+    longitudinal,
+    longitudinal_implicit,
+    spring_mass_damper,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    # data and atmosphere
+    "G0", "Atmosphere", "atmosphere",
+    "COEFFICIENTS", "LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
+    "Aircraft", "FlightCondition", "available_aircraft", "load_aircraft",
+    # derivatives and plants
+    "DERIVATIVE_UNITS", "Derivatives", "dimensional_derivatives",
+    "StateSpace", "longitudinal", "lateral", "longitudinal_implicit", "lateral_implicit",
+    "spring_mass_damper",
+    # modes
+    "Mode", "modes", "mode_from_eigenvalue", "characteristic_polynomial", "eigen",
+    "damping_ratio_and_frequency", "second_order_roots", "period", "time_to_damp",
+    "cycles_to_damp", "damping_case",
+    # approximations
+    "Approximation", "Comparison", "short_period_approximation", "phugoid_approximation",
+    "lanchester_phugoid", "roll_approximation", "spiral_approximation",
+    "dutch_roll_approximation", "bairstow", "compare", "approximation_table",
+    # text output
+    "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
+    "mode_table_html", "modes_json", "format_comparisons", "format_derivatives",
+    # errors
+    "FlightdynError", "DataError", "InputError",
+    "__version__",
+]

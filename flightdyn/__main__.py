@@ -1,0 +1,42 @@
+"""Command line: ``python -m flightdyn modes b747 --condition 2 --axis lateral``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import lateral, load_aircraft, longitudinal, modes
+from .errors import FlightdynError
+from .report import format_mode_table, modes_json
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m flightdyn",
+                                     description="Linear flight dynamics of the notes.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("modes", help="print the mode table of one flight condition")
+    p.add_argument("aircraft", help="a name in data/ (e.g. b747) or a .toml path")
+    p.add_argument("--condition", required=True, help="flight condition label, e.g. 2")
+    p.add_argument("--axis", choices=("longitudinal", "lateral"), default="longitudinal")
+    p.add_argument("--approximate", action="store_true",
+                   help="use the approximate plant (5.47)/(5.86) instead of the exact one")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    args = parser.parse_args(argv)
+    try:
+        fc = load_aircraft(args.aircraft).condition(args.condition)
+        plant = (longitudinal if args.axis == "longitudinal" else lateral)(
+            fc, exact=not args.approximate)
+        ms = modes(plant)
+    except FlightdynError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(modes_json(ms))
+    else:
+        print(f"{fc.label}, {args.axis} ({'approximate' if args.approximate else 'exact'} plant)")
+        print(format_mode_table(ms))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,414 @@
+"""Aircraft data: loading, validation and flight conditions.
+
+An aircraft is one TOML file in ``data/`` (schema: ``data/README.md``). Loading
+validates every field and raises one :class:`~flightdyn.errors.DataError` naming the
+file, the condition and the field; nothing is silently defaulted.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from dataclasses import replace as _dc_replace
+from pathlib import Path
+from types import MappingProxyType
+
+from .atmosphere import G0, MAX_ALTITUDE, atmosphere
+from .errors import DataError, InputError
+
+__all__ = [
+    "COEFFICIENTS",
+    "LONGITUDINAL_COEFFICIENTS",
+    "LATERAL_COEFFICIENTS",
+    "DATA_DIR",
+    "Aircraft",
+    "FlightCondition",
+    "available_aircraft",
+    "load_aircraft",
+]
+
+#: Folder holding the aircraft data files shipped with the project.
+DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+
+#: Longitudinal coefficients (Table 5.3), per radian / per unit rate / per Mach.
+LONGITUDINAL_COEFFICIENTS = (
+    "CL", "CD", "CL_alpha", "CD_alpha", "Cm_alpha", "CL_alphadot", "Cm_alphadot",
+    "CL_q", "Cm_q", "CL_M", "CD_M", "Cm_M", "CL_de", "Cm_de",
+)
+#: Lateral/directional coefficients (Table 5.4).
+LATERAL_COEFFICIENTS = (
+    "Cy_beta", "Cl_beta", "Cn_beta", "Cy_p", "Cl_p", "Cn_p", "Cy_r", "Cl_r", "Cn_r",
+    "Cl_da", "Cn_da", "Cy_dr", "Cl_dr", "Cn_dr",
+)
+#: Every coefficient a flight condition must give, by the names used in the API.
+COEFFICIENTS = LONGITUDINAL_COEFFICIENTS + LATERAL_COEFFICIENTS
+
+_GEOMETRY = {"S": "wing area [ft^2]", "cbar": "mean chord [ft]", "b": "span [ft]"}
+_CONDITION_FIELDS = {
+    "description": "free text",
+    "altitude": "[ft]",
+    "mach": "[-]",
+    "alpha": "[deg]",
+    "W": "[lbf]",
+    "Iy": "[slug ft^2]",
+    "Ix": "[slug ft^2]",
+    "Iz": "[slug ft^2]",
+    "Ixz": "[slug ft^2]",
+}
+_POSITIVE = ("W", "Iy", "Ix", "Iz", "mach")
+# Table 5.3 prints C_L to three significant figures; the trim value W/(QS) must agree.
+_CL_TOLERANCE = 0.01  # relative
+
+
+def _number(value, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise DataError(f"{where}: expected a number, got {value!r}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise DataError(f"{where}: expected a finite number, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class FlightCondition:
+    """One flight condition of one aircraft: geometry, mass, trim and coefficients.
+
+    Level flight in stability axes (Theta0 = 0). Instances are immutable; use
+    :meth:`replace` or :meth:`with_static_margin` for a modified copy.
+
+    Attributes
+    ----------
+    aircraft : str
+        Aircraft name.
+    number : str
+        Condition label as in the tables ("2", "5", ...).
+    description : str
+        Free text.
+    altitude : float
+        Geometric altitude [ft].
+    mach : float
+        Flight Mach number [-].
+    alpha : float
+        Trim angle of attack to the fuselage reference line [deg] (not used by the
+        dynamics: stability axes).
+    W : float
+        Weight [lbf].
+    Iy, Ix, Iz, Ixz : float
+        Moments and product of inertia in stability axes [slug ft^2].
+    S, cbar, b : float
+        Wing area [ft^2], mean aerodynamic chord [ft], span [ft].
+    coefficients : Mapping[str, float]
+        Dimensionless coefficients by the names in :data:`COEFFICIENTS`. ``CL`` is
+        the trim value W/(Q S) computed from the atmosphere (the tables round it).
+    CL_table : float
+        C_L as printed in the data file [-].
+    source : str
+        Path of the data file this condition came from.
+    """
+
+    aircraft: str
+    number: str
+    description: str
+    altitude: float
+    mach: float
+    alpha: float
+    W: float
+    Iy: float
+    Ix: float
+    Iz: float
+    Ixz: float
+    S: float
+    cbar: float
+    b: float
+    coefficients: Mapping[str, float]
+    CL_table: float
+    source: str = ""
+    theta0: float = field(default=0.0)
+
+    # -- derived flight state -------------------------------------------------
+    @property
+    def rho(self) -> float:
+        """Air density [slug/ft^3]."""
+        return atmosphere(self.altitude).density
+
+    @property
+    def speed_of_sound(self) -> float:
+        """Speed of sound [ft/s]."""
+        return atmosphere(self.altitude).speed_of_sound
+
+    @property
+    def u0(self) -> float:
+        """Trim flight speed u0 = M a [ft/s]."""
+        return self.mach * self.speed_of_sound
+
+    @property
+    def Q(self) -> float:
+        """Dynamic pressure Q = rho u0^2 / 2 [lbf/ft^2]."""
+        return 0.5 * self.rho * self.u0**2
+
+    @property
+    def mass(self) -> float:
+        """Mass m = W / g0 [slug]."""
+        return self.W / G0
+
+    @property
+    def mu(self) -> float:
+        """Longitudinal relative mass parameter 2m/(rho S cbar) [-] (Eq. 5.45)."""
+        return 2.0 * self.mass / (self.rho * self.S * self.cbar)
+
+    @property
+    def static_margin(self) -> float:
+        """Static margin -C_m_alpha / C_L_alpha [fraction of cbar]."""
+        return -self.coefficients["Cm_alpha"] / self.coefficients["CL_alpha"]
+
+    def __getitem__(self, name: str) -> float:
+        """Coefficient by name, e.g. ``fc["Cl_beta"]``."""
+        try:
+            return self.coefficients[name]
+        except KeyError:
+            raise InputError(_unknown(name, "coefficient")) from None
+
+    @property
+    def label(self) -> str:
+        """Short label, e.g. 'Boeing 747, condition 2 (h = 0 ft, M = 0.25)'."""
+        return (
+            f"{self.aircraft}, condition {self.number} "
+            f"(h = {self.altitude:,.0f} ft, M = {self.mach:.3g})"
+        )
+
+    # -- modified copies ------------------------------------------------------
+    def replace(self, **changes: float) -> FlightCondition:
+        """A copy with coefficients (by name) or fields (mach, altitude, W, ...) changed.
+
+        Raises
+        ------
+        InputError
+            For an unknown name or a non-physical value.
+        """
+        coefficients = dict(self.coefficients)
+        fields = {}
+        for name, value in changes.items():
+            where = f"{self.label}: {name}"
+            if name in COEFFICIENTS:
+                coefficients[name] = _input_number(value, where)
+            elif name in ("altitude", "mach", "W", "Iy", "Ix", "Iz", "Ixz", "S", "cbar", "b"):
+                fields[name] = _input_number(value, where)
+            else:
+                raise InputError(_unknown(name, "coefficient or field"))
+        new = _dc_replace(self, coefficients=MappingProxyType(coefficients), **fields)
+        try:
+            _check_physical(new)
+        except DataError as exc:
+            raise InputError(str(exc)) from None
+        return new
+
+    def with_static_margin(self, static_margin: float) -> FlightCondition:
+        """A copy with C_m_alpha = -C_L_alpha * static_margin (c.g. moved, Fig. 5.7).
+
+        Parameters
+        ----------
+        static_margin : float
+            Static margin [fraction of cbar]; negative is statically unstable.
+        """
+        sm = _input_number(static_margin, f"{self.label}: static_margin")
+        return self.replace(Cm_alpha=-self.coefficients["CL_alpha"] * sm)
+
+
+def _input_number(value, where: str) -> float:
+    if isinstance(value, bool):
+        raise InputError(f"{where}: expected a number, got {value!r}")
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: expected a number, got {value!r}") from None
+    if not math.isfinite(x):
+        raise InputError(f"{where}: expected a finite number, got {value!r}")
+    return x
+
+
+def _unknown(name: str, what: str) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(str(name), COEFFICIENTS + ("static_margin",), n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    return f"unknown {what} {name!r}{hint}"
+
+
+def _check_physical(fc: FlightCondition) -> None:
+    where = f"{fc.source or fc.aircraft}: condition {fc.number}"
+    for name in _POSITIVE + ("S", "cbar", "b"):
+        if getattr(fc, name) <= 0.0:
+            raise DataError(f"{where}: field {name!r} must be positive, got {getattr(fc, name)!r}")
+    if not 0.0 <= fc.altitude <= MAX_ALTITUDE:
+        raise DataError(
+            f"{where}: field 'altitude' = {fc.altitude!r} ft is outside the standard "
+            f"atmosphere model (0 to {MAX_ALTITUDE:,.0f} ft)"
+        )
+    if fc.Ixz**2 >= fc.Ix * fc.Iz:
+        raise DataError(f"{where}: field 'Ixz': Ixz^2 >= Ix Iz is not a physical inertia tensor")
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """An aircraft: its name, geometry and flight conditions by label.
+
+    Attributes
+    ----------
+    name : str
+        Display name.
+    source : str
+        Path of the data file.
+    conditions : Mapping[str, FlightCondition]
+        Flight conditions by label, in file order.
+    """
+
+    name: str
+    source: str
+    conditions: Mapping[str, FlightCondition]
+
+    def condition(self, number: int | str) -> FlightCondition:
+        """The flight condition with this label (``2`` or ``"2"``)."""
+        key = str(number)
+        if key not in self.conditions:
+            raise InputError(
+                f"{self.name} has no condition {number!r}; available: "
+                + ", ".join(self.conditions)
+            )
+        return self.conditions[key]
+
+    def __iter__(self):
+        return iter(self.conditions.values())
+
+    def __len__(self) -> int:
+        return len(self.conditions)
+
+
+def available_aircraft() -> tuple[str, ...]:
+    """Names of the aircraft files in ``data/`` (without ``.toml``)."""
+    return tuple(sorted(p.stem for p in DATA_DIR.glob("*.toml")))
+
+
+def _resolve(name_or_path: str | Path) -> Path:
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.parent != Path("."):
+        if not path.is_file():
+            raise DataError(f"{path}: no such aircraft data file")
+        return path
+    candidate = DATA_DIR / f"{name_or_path}.toml"
+    if not candidate.is_file():
+        raise DataError(
+            f"unknown aircraft {str(name_or_path)!r}; available in {DATA_DIR}: "
+            + (", ".join(available_aircraft()) or "none")
+        )
+    return candidate
+
+
+def load_aircraft(name_or_path: str | Path) -> Aircraft:
+    """Load and validate an aircraft data file.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``data/`` (``"b747"``) or the path of a TOML file.
+
+    Returns
+    -------
+    Aircraft
+
+    Raises
+    ------
+    DataError
+        Naming the file, the condition and the field, for a missing or unknown
+        field, a non-number, or a non-physical value (W <= 0, a non-positive
+        moment of inertia, Mach <= 0, an altitude outside the atmosphere model).
+
+    Warns
+    -----
+    UserWarning
+        If a tabulated C_L disagrees with the trim value W/(Q S) by more than 1 %.
+    """
+    path = _resolve(name_or_path)
+    src = str(path)
+    try:
+        with open(path, "rb") as fh:
+            doc = tomllib.load(fh)
+    except tomllib.TOMLDecodeError as exc:
+        raise DataError(f"{src}: not valid TOML ({exc})") from None
+
+    def table(parent: dict, key: str, where: str) -> dict:
+        if key not in parent:
+            raise DataError(f"{where}: missing table [{key}]")
+        if not isinstance(parent[key], dict):
+            raise DataError(f"{where}: [{key}] must be a table")
+        return parent[key]
+
+    _reject_unknown(doc, {"aircraft", "geometry", "conditions"}, src)
+    meta = table(doc, "aircraft", src)
+    _reject_unknown(meta, {"name", "source"}, f"{src}: [aircraft]")
+    name = meta.get("name")
+    if not isinstance(name, str) or not name:
+        raise DataError(f"{src}: [aircraft]: field 'name' must be a non-empty string")
+    geometry = table(doc, "geometry", src)
+    _reject_unknown(geometry, set(_GEOMETRY), f"{src}: [geometry]")
+    geo = {}
+    for key in _GEOMETRY:
+        if key not in geometry:
+            raise DataError(f"{src}: [geometry]: missing field {key!r} ({_GEOMETRY[key]})")
+        geo[key] = _number(geometry[key], f"{src}: [geometry]: field {key!r}")
+        if geo[key] <= 0:
+            raise DataError(f"{src}: [geometry]: field {key!r} must be positive, got {geo[key]!r}")
+
+    conditions = table(doc, "conditions", src)
+    if not conditions:
+        raise DataError(f"{src}: [conditions] is empty")
+    loaded = {}
+    for label, raw in conditions.items():
+        where = f"{src}: condition {label}"
+        if not isinstance(raw, dict):
+            raise DataError(f"{where}: must be a table")
+        _reject_unknown(raw, set(_CONDITION_FIELDS) | {"coefficients"}, where)
+        values = {}
+        for key, unit in _CONDITION_FIELDS.items():
+            if key not in raw:
+                raise DataError(f"{where}: missing field {key!r} {unit}")
+            if key == "description":
+                if not isinstance(raw[key], str):
+                    raise DataError(f"{where}: field 'description' must be a string")
+                values[key] = raw[key]
+            else:
+                values[key] = _number(raw[key], f"{where}: field {key!r}")
+        coeffs_raw = table(raw, "coefficients", where)
+        _reject_unknown(coeffs_raw, set(COEFFICIENTS), f"{where}: coefficients")
+        coeffs = {}
+        for key in COEFFICIENTS:
+            if key not in coeffs_raw:
+                raise DataError(f"{where}: missing coefficient {key!r}")
+            coeffs[key] = _number(coeffs_raw[key], f"{where}: coefficient {key!r}")
+        fc = FlightCondition(
+            aircraft=name, number=str(label), coefficients=MappingProxyType(coeffs),
+            CL_table=coeffs["CL"], source=src, **values, **geo,
+        )
+        _check_physical(fc)
+        trim = fc.W / (fc.Q * fc.S)  # level-flight trim lift coefficient
+        if abs(trim - fc.CL_table) > _CL_TOLERANCE * trim:
+            warnings.warn(
+                f"{where}: tabulated CL = {fc.CL_table} differs from the trim value "
+                f"W/(QS) = {trim:.4f} by more than {_CL_TOLERANCE:.0%}; using the trim value",
+                stacklevel=2,
+            )
+        coeffs["CL"] = trim
+        loaded[str(label)] = fc
+    return Aircraft(name=name, source=src, conditions=MappingProxyType(loaded))
+
+
+def _reject_unknown(table: dict, allowed: set, where: str) -> None:
+    import difflib
+
+    for key in table:
+        if key not in allowed:
+            close = difflib.get_close_matches(key, sorted(allowed), n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise DataError(f"{where}: unknown field {key!r}{hint}")

@@ -1,0 +1,280 @@
+"""Low-order approximations to the longitudinal and lateral modes.
+
+Short period (Eqs. 5.64-5.67), phugoid (5.71-5.73) and its Mach-free Lanchester
+form (5.76), rolling mode (5.102), spiral mode (5.109) and the Dutch roll through
+Bairstow's approximation of a cubic (5.113-5.121). Each returns an
+:class:`Approximation` holding :class:`~flightdyn.modes.Mode` values, and
+:func:`compare` sets it beside the full fourth-order result.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .derivatives import dimensional_derivatives
+from .errors import InputError
+from .modes import Mode, mode_from_eigenvalue, modes
+from .statespace import lateral, longitudinal
+
+__all__ = [
+    "Approximation",
+    "Comparison",
+    "short_period_approximation",
+    "phugoid_approximation",
+    "lanchester_phugoid",
+    "roll_approximation",
+    "spiral_approximation",
+    "dutch_roll_approximation",
+    "bairstow",
+    "compare",
+    "approximation_table",
+]
+
+
+@dataclass(frozen=True, eq=False)
+class Approximation:
+    """A low-order approximation of one mode.
+
+    Attributes
+    ----------
+    name : str
+        Mode name as used by :func:`~flightdyn.modes`, e.g. 'short period'.
+    equation : str
+        The notes' equations it implements, e.g. '5.64-5.67'.
+    modes : tuple of Mode
+        The approximate root(s) as Mode values (a pair, or one or two real roots).
+    wn : float or None
+        Approximate natural frequency [rad/s] (None for a first-order mode).
+    zeta : float or None
+        Approximate damping ratio [-] (None for a first-order mode).
+    matrix : ndarray or None
+        The reduced plant matrix, where the approximation has one [1/s].
+    polynomial : ndarray or None
+        Its characteristic polynomial, highest power first.
+    """
+
+    name: str
+    equation: str
+    modes: tuple[Mode, ...]
+    wn: float | None
+    zeta: float | None
+    matrix: np.ndarray | None = None
+    polynomial: np.ndarray | None = None
+
+    @property
+    def eigenvalue(self) -> complex:
+        """The (first) approximate root [1/s]."""
+        return self.modes[0].eigenvalue
+
+
+def _from_quadratic(name, equation, b1, b0, matrix=None) -> Approximation:
+    """lambda^2 + b1 lambda + b0 = 0, natural frequency sqrt(b0), 2 zeta wn = b1."""
+    roots = np.roots([1.0, b1, b0])
+    if b0 <= 0:
+        wn = zeta = None
+    else:
+        wn = math.sqrt(b0)
+        zeta = b1 / (2.0 * wn)
+    pairs = [r for r in roots if r.imag > 0]
+    if pairs:
+        ms = (mode_from_eigenvalue(pairs[0], name=name),)
+    else:
+        ms = tuple(mode_from_eigenvalue(complex(r.real), name=name)
+                   for r in sorted(roots.real, key=abs, reverse=True))
+    poly = np.array([1.0, b1, b0])
+    return Approximation(name, equation, ms, wn, zeta, matrix, poly)
+
+
+def _first_order(name, equation, lam) -> Approximation:
+    return Approximation(name, equation, (mode_from_eigenvalue(lam, name=name),), None, None,
+                         np.array([[lam]]), np.array([1.0, -lam]))
+
+
+def short_period_approximation(fc, neglect_small: bool = True) -> Approximation:
+    """Short-period approximation at constant speed.
+
+    Parameters
+    ----------
+    fc : FlightCondition or Derivatives
+    neglect_small : bool
+        True: Z_wdot and Z_q neglected, Eq. (5.64), with wn and zeta of Eq. (5.67).
+        False: the fuller reduced matrix of Eq. (5.61).
+    """
+    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    if neglect_small:
+        A = np.array([  # Eq. (5.64)
+            [d.Z_w, d.u0],
+            [d.M_w + d.M_wdot * d.Z_w, d.M_q + d.M_wdot * d.u0],
+        ])
+        b1 = -(d.Z_w + d.M_q + d.u0 * d.M_wdot)  # Eq. (5.65)
+        b0 = d.Z_w * d.M_q - d.u0 * d.M_w  # Eq. (5.65) = -M_alpha + Z_alpha M_q/u0 (5.67)
+        return _from_quadratic("short period", "5.64-5.67", b1, b0, A)
+    k = 1.0 - d.Z_wdot
+    A = np.array([  # Eq. (5.61)
+        [d.Z_w / k, (d.u0 + d.Z_q) / k],
+        [d.M_w + d.M_wdot * d.Z_w / k, d.M_q + d.M_wdot * (d.u0 + d.Z_q) / k],
+    ])
+    return _from_quadratic("short period", "5.61", -np.trace(A), np.linalg.det(A), A)
+
+
+def phugoid_approximation(fc) -> Approximation:
+    """Phugoid at constant angle of attack, level flight (Eqs. 5.71-5.73).
+
+    wn = sqrt(-g0 Z_u / u0), zeta = -X_u / (2 wn).
+    """
+    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    A = np.array([[d.X_u, -d.g0], [-d.Z_u / d.u0, 0.0]])  # Eq. (5.71)
+    b1 = -d.X_u  # Eq. (5.72)
+    b0 = -d.g0 * d.Z_u / d.u0  # Eq. (5.72); wn^2 of Eq. (5.73)
+    return _from_quadratic("phugoid", "5.71-5.73", b1, b0, A)
+
+
+def lanchester_phugoid(fc) -> Approximation:
+    """Mach-free phugoid: wn = sqrt(2) g0/u0, zeta = C_D / (sqrt(2) C_L) (Eq. 5.76)."""
+    from .atmosphere import G0
+
+    wn = math.sqrt(2.0) * G0 / fc.u0  # Eq. (5.76)
+    zeta = fc.coefficients["CD"] / (math.sqrt(2.0) * fc.coefficients["CL"])  # Eq. (5.76)
+    approx = _from_quadratic("phugoid", "5.76", 2.0 * zeta * wn, wn**2)
+    return approx
+
+
+def roll_approximation(fc) -> Approximation:
+    """Rolling mode, lambda = (L_p + i_x N_p) / (1 - i_x i_z) (Eq. 5.102)."""
+    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    lam = (d.L_p + d.i_x * d.N_p) / (1.0 - d.i_x * d.i_z)  # Eq. (5.102)
+    return _first_order("roll", "5.102", lam)
+
+
+def spiral_approximation(fc) -> Approximation:
+    """Spiral mode, lambda = N_r - L_r N_v / L_v (Eq. 5.109)."""
+    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    if d.L_v == 0.0:
+        raise InputError("spiral_approximation: L_v (Cl_beta) is zero; Eq. (5.109) needs it")
+    lam = d.N_r - d.L_r * d.N_v / d.L_v  # Eq. (5.109)
+    return _first_order("spiral", "5.109", lam)
+
+
+def bairstow(a2: float, a1: float, a0: float) -> tuple[float, float, float]:
+    """Bairstow's quadratic for a cubic with a lightly damped pair (Eqs. 5.115-5.118).
+
+    lambda^3 + a2 lambda^2 + a1 lambda + a0 = 0 is replaced by
+    a2 lambda^2 + (a1 - a0/a2) lambda + a0 = 0.
+
+    Returns
+    -------
+    (c2, c1, c0) : tuple of float
+        Coefficients of that quadratic, highest power first (Eq. 5.118).
+    """
+    if a2 == 0:
+        raise InputError("bairstow: a2 = 0, the approximation lambda^2 = -a0/a2 fails")
+    return a2, a1 - a0 / a2, a0  # Eq. (5.118)
+
+
+def dutch_roll_approximation(fc) -> Approximation:
+    """Dutch roll with a straight c.g. path, r = -v'/u0, and Bairstow's method.
+
+    The cubic (5.114) of the reduced plant (5.113) is reduced to a quadratic by
+    Bairstow's approximation (5.119): wn^2 of Eq. (5.120), 2 zeta wn of Eq. (5.121).
+    """
+    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    u0 = d.u0
+    A = np.array([  # Eq. (5.113)
+        [0.0, 0.0, -u0],
+        [d.L_v, d.L_p, d.L_r],
+        [d.N_v, d.N_p, d.N_r],
+    ])
+    a2 = -(d.L_p + d.N_r)  # Eq. (5.114)
+    a1 = d.L_p * d.N_r + u0 * d.N_v - d.L_r * d.N_p  # Eq. (5.114)
+    a0 = u0 * (d.L_v * d.N_p - d.L_p * d.N_v)  # Eq. (5.114)
+    c2, c1, c0 = bairstow(a2, a1, a0)  # Eq. (5.119)
+    approx = _from_quadratic("dutch roll", "5.113-5.121", c1 / c2, c0 / c2, A)  # (5.120)-(5.121)
+    return approx
+
+
+@dataclass(frozen=True, eq=False)
+class Comparison:
+    """An approximation beside the full fourth-order mode.
+
+    Attributes
+    ----------
+    name : str
+    equation : str
+    approx : Mode
+    full : Mode
+    wn_error, zeta_error : float or None
+        (approx - full) / full [percent], for oscillatory modes.
+    eigenvalue_error : float
+        |lambda_approx - lambda_full| / |lambda_full| [percent].
+    """
+
+    name: str
+    equation: str
+    approx: Mode
+    full: Mode
+    wn_error: float | None
+    zeta_error: float | None
+    eigenvalue_error: float
+
+    @property
+    def ratio(self) -> complex:
+        """lambda_approx / lambda_full [-]."""
+        return self.approx.eigenvalue / self.full.eigenvalue
+
+
+def _pct(a, b):
+    return None if a is None or b is None or b == 0 else 100.0 * (a - b) / b
+
+
+def compare(approx: Approximation, full_modes) -> Comparison:
+    """Compare an approximation with the full-order mode of the same name.
+
+    Parameters
+    ----------
+    approx : Approximation
+    full_modes : sequence of Mode
+        From :func:`~flightdyn.modes`.
+
+    Raises
+    ------
+    InputError
+        If the full result has no mode of that name (e.g. the mode split).
+    """
+    full = [m for m in full_modes if m.name == approx.name]
+    if not full:
+        raise InputError(f"compare: the full model has no {approx.name!r} mode "
+                         f"(it has {', '.join(m.name for m in full_modes)})")
+    a = approx.modes[0]
+    f = full[0]
+    return Comparison(
+        approx.name, approx.equation, a, f,
+        _pct(approx.wn, f.wn), _pct(approx.zeta, f.zeta),
+        100.0 * abs(a.eigenvalue - f.eigenvalue) / abs(f.eigenvalue),
+    )
+
+
+def approximation_table(fc) -> tuple[Comparison, ...]:
+    """Every approximation of this module against the full plants of ``fc``.
+
+    Modes the full model does not have at this condition (e.g. an oscillatory
+    phugoid at condition 7) are left out.
+    """
+    lon = modes(longitudinal(fc))
+    lat = modes(lateral(fc))
+    rows = []
+    for approx, full in (
+        (short_period_approximation(fc), lon),
+        (phugoid_approximation(fc), lon),
+        (lanchester_phugoid(fc), lon),
+        (roll_approximation(fc), lat),
+        (spiral_approximation(fc), lat),
+        (dutch_roll_approximation(fc), lat),
+    ):
+        try:
+            rows.append(compare(approx, full))
+        except InputError:
+            continue
+    return tuple(rows)

@@ -1,0 +1,171 @@
+"""Plain-text (and HTML) tables of matrices, polynomials, modes and approximations.
+
+Fixed decimals so that notebooks print numbers nbval can compare. No matplotlib.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+
+import numpy as np
+
+__all__ = [
+    "format_matrix",
+    "format_polynomial",
+    "format_roots",
+    "mode_rows",
+    "format_mode_table",
+    "mode_table_html",
+    "modes_json",
+    "format_comparisons",
+    "format_derivatives",
+]
+
+_NA = "-"
+
+
+def _clean(x: float) -> float:
+    return 0.0 if x == 0 else x  # no "-0.0000"
+
+
+def _fmt(x, spec: str) -> str:
+    if x is None:
+        return _NA
+    s = format(_clean(float(x)), spec)
+    return s.replace("-0.", "0.", 1) if float(s) == 0 and s.lstrip().startswith("-") else s
+
+
+def format_matrix(A, decimals: int = 4, labels=None) -> str:
+    """A matrix as fixed-decimal text, optionally with row labels."""
+    A = np.atleast_2d(np.asarray(A, dtype=float))
+    cells = [[_fmt(v, f".{decimals}f") for v in row] for row in A]
+    width = max(len(c) for row in cells for c in row)
+    lw = max((len(str(s)) for s in labels), default=0) if labels else 0
+    lines = []
+    for i, row in enumerate(cells):
+        head = f"{labels[i]:>{lw}} " if labels else ""
+        lines.append(head + "[" + "  ".join(c.rjust(width) for c in row) + "]")
+    return "\n".join(lines)
+
+
+def format_polynomial(coeffs, decimals: int = 4, var: str = "lambda") -> str:
+    """'lambda^4 + 1.1063 lambda^3 + ...' from coefficients, highest power first."""
+    coeffs = np.asarray(coeffs, dtype=float)
+    n = len(coeffs) - 1
+    terms = []
+    for k, c in enumerate(coeffs):
+        p = n - k
+        mono = "" if p == 0 else (var if p == 1 else f"{var}^{p}")
+        mag = _fmt(abs(c), f".{decimals}f")
+        sign = "-" if c < 0 and float(mag) != 0 else "+"
+        body = mono if (k == 0 and c == 1 and mono) else (f"{mag} {mono}".strip())
+        terms.append((sign, body))
+    first_sign, first = terms[0]
+    out = ("-" if first_sign == "-" else "") + first
+    for sign, body in terms[1:]:
+        out += f" {sign} {body}"
+    return out + " = 0"
+
+
+def format_roots(roots, decimals: int = 5) -> str:
+    """Roots as 'xi +/- i eta' lines (pairs once) or 'xi'."""
+    lines = []
+    for r in roots:
+        r = complex(r)
+        if r.imag > 0:
+            lines.append(f"{_fmt(r.real, f'.{decimals}f')} +/- {_fmt(r.imag, f'.{decimals}f')}i")
+        elif r.imag == 0:
+            lines.append(_fmt(r.real, f".{decimals}f"))
+    return "\n".join(lines)
+
+
+_COLUMNS = ("mode", "eigenvalue [1/s]", "wn [rad/s]", "zeta", "T [s]",
+            "t_half [s]", "t_double [s]", "N_half")
+
+
+def mode_rows(modes, decimals: int = 4) -> list[tuple[str, ...]]:
+    """One row of text cells per mode, columns as in :func:`format_mode_table`."""
+    rows = []
+    for m in modes:
+        lam = m.eigenvalue
+        d = decimals
+        if m.oscillatory:
+            ev = f"{_fmt(lam.real, f'.{d + 1}f')} +/- {_fmt(lam.imag, f'.{d}f')}i"
+        else:
+            ev = _fmt(lam.real, f".{d + 1}f")
+        rows.append((
+            m.name, ev, _fmt(m.wn, f".{d}f"), _fmt(m.zeta, f".{d}f"), _fmt(m.period, ".3f"),
+            _fmt(m.t_half, ".3f"), _fmt(m.t_double, ".3f"), _fmt(m.n_half, ".3f"),
+        ))
+    return rows
+
+
+def format_mode_table(modes, decimals: int = 4) -> str:
+    """A fixed-width text table: mode, eigenvalue, wn, zeta, T, t_half, t_double, N_half.
+
+    Values that do not apply to a mode (period of a real root, time to double of a
+    stable root) print as '-'.
+    """
+    rows = mode_rows(modes, decimals)
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
+              for i, h in enumerate(_COLUMNS)]
+    def line(cells):
+        return "  ".join(c.ljust(widths[0]) if i == 0 else c.rjust(widths[i])
+                         for i, c in enumerate(cells)).rstrip()
+    return "\n".join([line(_COLUMNS), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+def mode_table_html(modes, decimals: int = 4) -> str:
+    """The mode table as an HTML ``<table>``; unstable modes are marked."""
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in _COLUMNS)
+    body = []
+    for m, row in zip(modes, mode_rows(modes, decimals)):
+        style = ' style="color:#b00020"' if m.eigenvalue.real > 0 else ""
+        cells = "".join(f"<td>{html.escape(c)}</td>" for c in row)
+        body.append(f"<tr{style}>{cells}</tr>")
+    return f"<table class=\"flightdyn-modes\"><tr>{head}</tr>{''.join(body)}</table>"
+
+
+def modes_json(modes) -> str:
+    """Modes as JSON (eigenvalue as [re, im], vector omitted, None as null)."""
+    def num(x):
+        return None if x is None or not math.isfinite(x) else float(x)
+    out = [{
+        "name": m.name,
+        "eigenvalue": [float(m.eigenvalue.real), float(m.eigenvalue.imag)],
+        "wn": num(m.wn), "zeta": num(m.zeta), "period": num(m.period),
+        "t_half": num(m.t_half), "t_double": num(m.t_double), "n_half": num(m.n_half),
+        "stable": bool(m.eigenvalue.real < 0),
+    } for m in modes]
+    return json.dumps(out, indent=2)
+
+
+def format_comparisons(comparisons, decimals: int = 4) -> str:
+    """Approximation vs full model: wn, zeta or root, and the percent errors."""
+    header = ("mode", "eq.", "approx", "full", "wn err %", "zeta err %", "root err %")
+    rows = []
+    for c in comparisons:
+        def desc(m):
+            if m.oscillatory:
+                return f"wn={m.wn:.{decimals}f} zeta={m.zeta:.{decimals}f}"
+            return f"lambda={_fmt(m.eigenvalue.real, f'.{decimals}f')}"
+        rows.append((c.name, c.equation, desc(c.approx), desc(c.full),
+                     _fmt(c.wn_error, ".1f"), _fmt(c.zeta_error, ".1f"),
+                     _fmt(c.eigenvalue_error, ".1f")))
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
+              for i, h in enumerate(header)]
+    fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths)).rstrip()  # noqa: E731
+    return "\n".join([fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows])
+
+
+def format_derivatives(derivs, names, decimals: int = 4) -> str:
+    """Selected dimensional derivatives with their units, one per line."""
+    from .derivatives import DERIVATIVE_UNITS
+
+    d = derivs.as_dict()
+    w = max(len(n) for n in names)
+    return "\n".join(
+        f"{n:<{w}} = {_fmt(d[n], f'.{decimals}f'):>10}  [{DERIVATIVE_UNITS[n]}]" for n in names
+    )

@@ -1,0 +1,316 @@
+"""Plant matrices: longitudinal (Eqs. 5.37-5.47, 5.59) and lateral/directional
+(Eqs. 5.78-5.86, 5.100) state-space models, and the spring-mass-damper (5.29).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .aircraft import FlightCondition
+from .derivatives import Derivatives, dimensional_derivatives
+from .errors import InputError
+
+__all__ = [
+    "StateSpace",
+    "longitudinal",
+    "lateral",
+    "longitudinal_implicit",
+    "lateral_implicit",
+    "spring_mass_damper",
+    "as_state_space",
+]
+
+_LON_STATES = ("u", "w", "q", "theta")
+_LON_UNITS = ("ft/s", "ft/s", "rad/s", "rad")
+_LON_SCALED = ("u/u0", "alpha", "q", "theta")
+_LON_SCALED_UNITS = ("-", "rad", "rad/s", "rad")
+_LAT_STATES = ("v", "p", "phi", "r")
+_LAT_UNITS = ("ft/s", "rad/s", "rad", "rad/s")
+_LAT_SCALED = ("beta", "p", "phi", "r")
+_LAT_SCALED_UNITS = ("rad", "rad/s", "rad", "rad/s")
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class StateSpace:
+    """A linear plant x' = A x + B eta (Eq. 5.30).
+
+    Attributes
+    ----------
+    A : ndarray, shape (n, n)
+        Plant matrix [1/s, and the units of the state ratios].
+    B : ndarray, shape (n, m)
+        Control matrix (per unit input).
+    states : tuple of str
+        State names, e.g. ('u', 'w', 'q', 'theta') or ('u/u0', 'alpha', 'q', 'theta').
+    state_units : tuple of str
+        Units of each state, e.g. ('ft/s', 'ft/s', 'rad/s', 'rad').
+    inputs : tuple of str
+        Input names, e.g. ('delta_e', 'delta_T').
+    input_units : tuple of str
+        Units of each input.
+    axis : str
+        'longitudinal', 'lateral' or 'generic' (mode naming depends on it).
+    u0 : float or None
+        Trim speed [ft/s] for the aircraft axes.
+    exact : bool
+        True for the exact forms (5.44)/(5.85), False for (5.47)/(5.86).
+    scale : ndarray, shape (n,)
+        Diagonal D with x_this = D x_dimensional; ones for dimensional states,
+        (1/u0, 1/u0, 1, 1) for (5.59) and (1/u0, 1, 1, 1) for (5.100).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    states: tuple[str, ...]
+    state_units: tuple[str, ...]
+    inputs: tuple[str, ...] = ()
+    input_units: tuple[str, ...] = ()
+    axis: str = "generic"
+    u0: float | None = None
+    exact: bool = True
+    scale: np.ndarray | None = None
+
+    def __post_init__(self):
+        A = _frozen(self.A)
+        if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
+            raise InputError(f"A: expected a non-empty square matrix, got shape {A.shape}")
+        if not np.all(np.isfinite(A)):
+            raise InputError("A: contains a non-finite entry")
+        n = A.shape[0]
+        B = _frozen(np.zeros((n, 0)) if self.B is None else self.B)
+        if B.ndim == 1:
+            B = _frozen(B.reshape(n, -1))
+        if B.shape[0] != n:
+            raise InputError(f"B: expected {n} rows to match A, got shape {B.shape}")
+        if len(self.states) != n:
+            raise InputError(f"states: expected {n} names, got {len(self.states)}")
+        object.__setattr__(self, "A", A)
+        object.__setattr__(self, "B", B)
+        scale = np.ones(n) if self.scale is None else self.scale
+        object.__setattr__(self, "scale", _frozen(scale))
+
+    @property
+    def n(self) -> int:
+        """Number of states."""
+        return self.A.shape[0]
+
+    @property
+    def is_scaled(self) -> bool:
+        """True for the scaled forms (5.59)/(5.100)."""
+        return not np.all(self.scale == 1.0)
+
+    def scaled(self) -> StateSpace:
+        """The same plant in dimensionless velocity states.
+
+        Longitudinal: u/u0 and alpha = w/u0 (Eq. 5.59); lateral: beta = v/u0
+        (Eq. 5.100). A_s = D A D^-1 and B_s = D B with D = diag(1/u0, 1/u0, 1, 1)
+        or diag(1/u0, 1, 1, 1).
+        """
+        if self.is_scaled:
+            return self
+        if self.axis == "longitudinal":
+            d = np.array([1 / self.u0, 1 / self.u0, 1.0, 1.0])
+            names, units = _LON_SCALED, _LON_SCALED_UNITS
+        elif self.axis == "lateral":
+            d = np.array([1 / self.u0, 1.0, 1.0, 1.0])
+            names, units = _LAT_SCALED, _LAT_SCALED_UNITS
+        else:
+            raise InputError(f"scaled(): only aircraft plants can be scaled, not {self.axis!r}")
+        A = d[:, None] * self.A / d[None, :]  # Eq. (5.59) / (5.100): D A D^-1
+        B = d[:, None] * self.B
+        return StateSpace(A, B, names, units, self.inputs, self.input_units,
+                          self.axis, self.u0, self.exact, d)
+
+    def state_index(self, name: str) -> int:
+        """Index of a state by name (either naming, e.g. 'alpha' or 'w')."""
+        aliases = {"alpha": "w", "beta": "v", "u/u0": "u"}
+        inverse = {v: k for k, v in aliases.items()}
+        for candidate in (name, aliases.get(name), inverse.get(name)):
+            if candidate in self.states:
+                return self.states.index(candidate)
+        raise InputError(f"state: {name!r} is not one of {self.states}")
+
+    def input_index(self, name: str) -> int:
+        """Index of an input by name ('delta_e', 'delta_T', 'delta_r', 'delta_a')."""
+        if name not in self.inputs:
+            raise InputError(f"input: {name!r} is not one of {self.inputs}")
+        return self.inputs.index(name)
+
+
+def as_state_space(system) -> StateSpace:
+    """A StateSpace from a StateSpace or a plain square matrix A."""
+    if isinstance(system, StateSpace):
+        return system
+    A = np.asarray(system, dtype=float) if not isinstance(system, np.ndarray) else system
+    if A.ndim != 2 or A.shape[0] != A.shape[1]:
+        raise InputError(f"A: expected a square matrix, got shape {np.shape(A)}")
+    n = A.shape[0]
+    return StateSpace(A, None, tuple(f"x{i + 1}" for i in range(n)), ("",) * n)
+
+
+def _derivs(fc_or_d) -> Derivatives:
+    if isinstance(fc_or_d, Derivatives):
+        return fc_or_d
+    if isinstance(fc_or_d, FlightCondition):
+        return dimensional_derivatives(fc_or_d)
+    raise InputError(
+        f"expected a FlightCondition or Derivatives, got {type(fc_or_d).__name__}"
+    )
+
+
+def longitudinal_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (u, w, q, theta) (Eq. 5.41)."""
+    d = _derivs(fc)
+    g, th = d.g0, d.theta0
+    In = np.array([  # Eq. (5.41)
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0 - d.Z_wdot, 0.0, 0.0],
+        [0.0, -d.M_wdot, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ])
+    An = np.array([  # Eq. (5.41)
+        [d.X_u, d.X_w, 0.0, -g * np.cos(th)],
+        [d.Z_u, d.Z_w, d.u0 + d.Z_q, -g * np.sin(th)],
+        [d.M_u, d.M_w, d.M_q, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ])
+    Bn = np.array([  # Eq. (5.41)
+        [d.X_de, d.X_dT],
+        [d.Z_de, d.Z_dT],
+        [d.M_de, d.M_dT],
+        [0.0, 0.0],
+    ])
+    return In, An, Bn
+
+
+def lateral_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (v, p, phi, r) (Eq. 5.82)."""
+    d = _derivs(fc)
+    In = np.array([  # Eq. (5.82)
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, -d.i_x],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, -d.i_z, 0.0, 1.0],
+    ])
+    An = np.array([  # Eq. (5.82)
+        [d.Y_v, d.Y_p, d.g0 * np.cos(d.theta0), d.Y_r - d.u0],
+        [d.L_v, d.L_p, 0.0, d.L_r],
+        [0.0, 1.0, 0.0, 0.0],
+        [d.N_v, d.N_p, 0.0, d.N_r],
+    ])
+    Bn = np.array([  # Eq. (5.82)
+        [d.Y_dr, 0.0],
+        [d.L_dr, d.L_da],
+        [0.0, 0.0],
+        [d.N_dr, d.N_da],
+    ])
+    return In, An, Bn
+
+
+def _solve_implicit(In, An, Bn, what: str, term: str):
+    det = np.linalg.det(In)
+    if not np.isfinite(det) or abs(det) < 1e-9:
+        raise InputError(
+            f"{what}: I_n is singular ({term} = 0), so the equations of motion cannot "
+            "be put in the form x' = A x + B eta"
+        )
+    return np.linalg.solve(In, An), np.linalg.solve(In, Bn)
+
+
+def longitudinal(fc, exact: bool = True) -> StateSpace:
+    """Longitudinal plant, state (u, w, q, theta), inputs (delta_e, delta_T).
+
+    Parameters
+    ----------
+    fc : FlightCondition or Derivatives
+    exact : bool
+        True: A = I_n^-1 A_n, B = I_n^-1 B_n (Eq. 5.44). False: the approximate form
+        with Z_wdot << 1 and Z_q << u0 (Eq. 5.47).
+
+    Returns
+    -------
+    StateSpace
+        A [1/s] etc.; for condition 2 of the 747, Eq. (5.52). ``.scaled()`` gives (5.59).
+
+    Raises
+    ------
+    InputError
+        If I_n is singular (Z_wdot = 1).
+    """
+    d = _derivs(fc)
+    if exact:
+        In, An, Bn = longitudinal_implicit(d)
+        A, B = _solve_implicit(In, An, Bn, "longitudinal", "1 - Z_wdot")  # Eq. (5.44)
+    else:
+        g, th, Mwd = d.g0, d.theta0, d.M_wdot
+        A = np.array([  # Eq. (5.47)
+            [d.X_u, d.X_w, 0.0, -g * np.cos(th)],
+            [d.Z_u, d.Z_w, d.u0, -g * np.sin(th)],
+            [d.M_u + Mwd * d.Z_u, d.M_w + Mwd * d.Z_w, d.M_q + d.u0 * Mwd, -Mwd * g * np.sin(th)],
+            [0.0, 0.0, 1.0, 0.0],
+        ])
+        B = np.array([  # Eq. (5.47)
+            [d.X_de, d.X_dT],
+            [d.Z_de, d.Z_dT],
+            [d.M_de + Mwd * d.Z_de, d.M_dT + Mwd * d.Z_dT],
+            [0.0, 0.0],
+        ])
+    return StateSpace(A, B, _LON_STATES, _LON_UNITS, ("delta_e", "delta_T"),
+                      ("rad", "-"), "longitudinal", d.u0, exact)
+
+
+def lateral(fc, exact: bool = True) -> StateSpace:
+    """Lateral/directional plant, state (v, p, phi, r), inputs (delta_r, delta_a).
+
+    Parameters
+    ----------
+    fc : FlightCondition or Derivatives
+    exact : bool
+        True: A = I_n^-1 A_n (Eq. 5.85). False: i_x, i_z neglected (Eq. 5.86).
+
+    Returns
+    -------
+    StateSpace
+        For condition 2 of the 747, Eq. (5.91). ``.scaled()`` gives (5.100).
+
+    Raises
+    ------
+    InputError
+        If I_n is singular (i_x i_z = 1).
+    """
+    d = _derivs(fc)
+    In, An, Bn = lateral_implicit(d)
+    if exact:
+        A, B = _solve_implicit(In, An, Bn, "lateral", "1 - i_x i_z")  # Eq. (5.85)
+    else:
+        A, B = An, Bn  # Eq. (5.86)
+    return StateSpace(A, B, _LAT_STATES, _LAT_UNITS, ("delta_r", "delta_a"),
+                      ("rad", "rad"), "lateral", d.u0, exact)
+
+
+def spring_mass_damper(zeta: float, wn: float, m: float = 1.0) -> StateSpace:
+    """First-order form of the spring-mass-damper, state (x, dx/dt) (Eq. 5.29).
+
+    Parameters
+    ----------
+    zeta : float
+        Damping ratio [-] (Eq. 5.6).
+    wn : float
+        Undamped natural frequency [1/s] (Eq. 5.7), > 0.
+    m : float
+        Mass (sets B = (0, 1/m)).
+    """
+    if not np.isfinite(zeta) or not np.isfinite(wn) or wn <= 0 or m <= 0:
+        raise InputError(f"spring_mass_damper: need finite zeta and wn > 0, m > 0; got "
+                         f"zeta={zeta!r}, wn={wn!r}, m={m!r}")
+    A = [[0.0, 1.0], [-wn**2, -2.0 * zeta * wn]]  # Eq. (5.29)
+    B = [[0.0], [1.0 / m]]  # Eq. (5.29)
+    return StateSpace(A, B, ("x", "xdot"), ("", "1/s"), ("F",), ("",), "generic")

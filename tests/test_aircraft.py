@@ -1,0 +1,183 @@
+import math
+import re
+import warnings
+
+import pytest
+
+import flightdyn as fd
+from flightdyn.aircraft import DATA_DIR
+
+
+def test_all_five_conditions_load(b747):
+    assert list(b747.conditions) == ["2", "5", "7", "9", "10"]
+    assert b747.name == "Boeing 747"
+    for fc in b747:
+        assert set(fd.COEFFICIENTS) <= set(fc.coefficients)
+        assert (fc.S, fc.cbar, fc.b) == (5500.0, 27.3, 195.7)
+
+
+def test_signs_restored_from_tables_5_3_and_5_4(b747):
+    # cells whose leading "-." was lost in the notes' text
+    assert b747.condition(7)["Cm_alpha"] == -0.629
+    assert b747.condition(5)["CL_M"] == -0.0875
+    assert b747.condition(10)["Cn_da"] == -0.0027
+    assert b747.condition(10).Ixz == -0.35e6
+    assert b747.condition(2)["Cy_beta"] == -0.96
+    assert b747.condition(9)["Cn_r"] == -0.327
+    assert b747.condition(2)["Cy_p"] == 0.0 and b747.condition(2)["Cy_r"] == 0.0  # Eq. (5.88)
+    for fc in b747:  # physical sense: pitch stiffness, roll damping, yaw damping
+        assert fc["Cm_alpha"] < 0 and fc["Cl_p"] < 0 and fc["Cn_r"] < 0 and fc["Cm_q"] < 0
+
+
+def test_condition_2_flight_state_eq_5_48(fc2):
+    assert fc2.u0 == pytest.approx(279.1, abs=0.05)  # Eq. (5.48)
+    assert fc2.rho == pytest.approx(0.002377, abs=5e-7)
+    assert fc2.mass == pytest.approx(564032.0 / 32.174)
+
+
+def test_trim_lift_coefficient_eq_5_49(b747):
+    # the worked example uses C_L = 1.108 (Eq. 5.49); Table 5.3 rounds it to 1.11
+    assert b747.condition(2)["CL"] == pytest.approx(1.108, abs=5e-4)
+    assert b747.condition(2).CL_table == 1.11
+    for fc in b747:  # every tabulated C_L agrees with W/(QS) within its rounding
+        assert fc["CL"] == pytest.approx(fc.W / (fc.Q * fc.S))
+        assert abs(fc["CL"] - fc.CL_table) <= 0.005
+
+
+def test_static_margin(fc2):
+    assert fc2.static_margin == pytest.approx(1.26 / 5.70)  # Fig. 5.7 starts at 0.22
+    fc = fc2.with_static_margin(0.05)
+    assert fc.static_margin == pytest.approx(0.05)
+    assert fc["Cm_alpha"] == pytest.approx(-5.70 * 0.05)
+    assert fc2["Cm_alpha"] == -1.26  # the original is unchanged
+
+
+def test_replace_changes_only_the_named_coefficient(fc2):
+    fc = fc2.replace(Cl_beta=-0.30)
+    assert fc["Cl_beta"] == -0.30
+    assert {k: v for k, v in fc.coefficients.items() if k != "Cl_beta"} == {
+        k: v for k, v in fc2.coefficients.items() if k != "Cl_beta"
+    }
+
+
+def test_replace_rejects_typos_and_nonphysical_values(fc2):
+    with pytest.raises(fd.InputError, match="Cl_beta"):
+        fc2.replace(Cl_bta=-0.3)
+    with pytest.raises(fd.InputError, match="mach"):
+        fc2.replace(mach=-0.2)
+    with pytest.raises(fd.InputError, match="Cn_beta"):
+        fc2.replace(Cn_beta="big")
+
+
+def test_unknown_aircraft_and_condition(b747):
+    with pytest.raises(fd.DataError, match="b74.*available.*b747"):
+        fd.load_aircraft("b74")
+    with pytest.raises(fd.InputError, match="condition 3.*2, 5, 7, 9, 10"):
+        b747.condition(3)
+
+
+# --- malformed data files: one clear error naming file, condition and field ------
+
+BASE = (DATA_DIR / "b747.toml").read_text()
+
+
+def _write(tmp_path, text):
+    p = tmp_path / "plane.toml"
+    p.write_text(text)
+    return p
+
+
+def _cond5_block(text):
+    start = text.index("[conditions.5]")
+    end = text.index("[conditions.7]")
+    return start, end
+
+
+def _edit(text, old, new, in_condition5=True):
+    if in_condition5:
+        s, e = _cond5_block(text)
+        block = text[s:e]
+        assert re.search(old, block, flags=re.M), old
+        return text[:s] + re.sub(old, new, block, count=1, flags=re.M) + text[e:]
+    return re.sub(old, new, text, count=1, flags=re.M)
+
+
+@pytest.mark.parametrize(
+    "old, new, field",
+    [
+        (r"^Cm_alpha = .*$", "", "Cm_alpha"),  # missing coefficient
+        (r"^Iy = .*$", "", "Iy"),  # missing field
+        (r"^CD = .*$", 'CD = "0.0393"', "CD"),  # not a number
+        (r"^W = .*$", "W = 0.0", "W"),  # W <= 0
+        (r"^Ix = .*$", "Ix = -18.4e6", "Ix"),  # non-positive inertia
+        (r"^Iz = .*$", "Iz = 0.0", "Iz"),
+        (r"^mach = .*$", "mach = 0.0", "mach"),  # Mach <= 0
+        (r"^altitude = .*$", "altitude = 250000.0", "altitude"),  # outside the atmosphere
+        (r"^altitude = .*$", "altitude = -100.0", "altitude"),
+        (r"^Cn_beta = .*$", "Cn_beta = 0.147\nCn_betta = 0.1", "Cn_betta"),  # typo key
+        (r"^alpha = .*$", "alpha = 6.80\nweight = 1.0", "weight"),  # unknown field
+        (r"^Cl_p = .*$", "Cl_p = nan", "Cl_p"),  # non-finite
+    ],
+)
+def test_bad_data_file_names_file_condition_and_field(tmp_path, old, new, field):
+    path = _write(tmp_path, _edit(BASE, old, new))
+    with pytest.raises(fd.DataError) as info:
+        fd.load_aircraft(path)
+    msg = str(info.value)
+    assert str(path) in msg
+    assert "condition 5" in msg
+    assert field in msg
+    assert "\n" not in msg  # one line
+
+
+def test_typo_suggests_the_right_name(tmp_path):
+    path = _write(tmp_path, _edit(BASE, r"^Cn_beta = .*$", "Cn_betta = 0.147"))
+    with pytest.raises(fd.DataError, match="did you mean 'Cn_beta'"):
+        fd.load_aircraft(path)
+
+
+@pytest.mark.parametrize(
+    "old, new, where",
+    [
+        (r"^S = .*$", "", "'S'"),
+        (r"^b = .*$", "b = -195.7", "'b'"),
+        (r"^\[geometry\]", "[geometry]\nspan = 1.0", "span"),
+        (r"^name = .*$", "name = 3", "name"),
+    ],
+)
+def test_bad_geometry_or_header(tmp_path, old, new, where):
+    path = _write(tmp_path, _edit(BASE, old, new, in_condition5=False))
+    with pytest.raises(fd.DataError, match=re.escape(where)):
+        fd.load_aircraft(path)
+
+
+def test_invalid_toml_names_the_file(tmp_path):
+    path = _write(tmp_path, BASE + "\n[conditions.11\n")
+    with pytest.raises(fd.DataError, match=re.escape(str(path)) + ".*TOML"):
+        fd.load_aircraft(path)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(fd.DataError, match="no such aircraft data file"):
+        fd.load_aircraft(tmp_path / "nothing.toml")
+
+
+def test_tabulated_cl_far_from_trim_warns(tmp_path):
+    path = _write(tmp_path, _edit(BASE, r"^CL = .*$", "CL = 0.80"))
+    with pytest.warns(UserWarning, match="condition 5.*CL = 0.8.*trim"):
+        ac = fd.load_aircraft(path)
+    assert ac.condition(5)["CL"] == pytest.approx(0.6796, abs=1e-3)  # trim value is used
+
+
+def test_shipped_data_loads_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fd.load_aircraft("b747")
+
+
+def test_condition_is_immutable(fc2):
+    with pytest.raises(AttributeError):
+        fc2.mach = 0.5
+    with pytest.raises(TypeError):
+        fc2.coefficients["CL"] = 1.0
+    assert math.isclose(fc2["CL"], 1.1076, abs_tol=1e-4)

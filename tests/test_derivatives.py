@@ -1,0 +1,80 @@
+import pytest
+
+import flightdyn as fd
+
+
+@pytest.fixture(scope="module")
+def d2(fc2):
+    return fd.dimensional_derivatives(fc2)
+
+
+# Eq. (5.51), printed to 4 significant figures / 4 decimals. Z_q and M_q come out
+# -7.671 and -0.4378 from the tables (the notes print -7.674 and -0.4381, from
+# slightly different rounding of u0 and Q): relative tolerance 1e-3 covers both.
+# Z_u = -0.23055 rounds to -0.2305/-0.2306 at the boundary (the notes used
+# C_L = 1.108 rounded up from 1.1076): tolerance 1e-4 there.
+@pytest.mark.parametrize(
+    "name, value, abs_tol",
+    [
+        ("X_u", -0.0212, 5e-5), ("X_w", 0.0466, 5e-5),
+        ("Z_u", -0.2306, 1e-4), ("Z_w", -0.6038, 5e-5), ("Z_wdot", -0.0341, 5e-5),
+        ("M_u", 0.0, 0.0), ("M_w", -0.0019, 5e-5), ("M_wdot", -0.0002, 5e-5),
+    ],
+)
+def test_longitudinal_derivatives_eq_5_51(d2, name, value, abs_tol):
+    assert getattr(d2, name) == pytest.approx(value, abs=abs_tol)
+
+
+def test_pitch_rate_derivatives_eq_5_51(d2):
+    assert d2.Z_q == pytest.approx(-7.674, rel=1e-3)  # Eq. (5.51)
+    assert d2.M_q == pytest.approx(-0.4381, rel=1e-3)  # Eq. (5.51)
+
+
+@pytest.mark.parametrize(
+    "name, value",
+    [
+        ("Y_v", -0.0999), ("Y_p", 0.0), ("Y_r", 0.0),
+        ("L_v", -0.0055), ("L_p", -1.0994), ("L_r", 0.2468),
+        ("N_v", 0.0012), ("N_p", -0.0933), ("N_r", -0.2314),
+    ],
+)
+def test_lateral_derivatives_eq_5_89(d2, name, value):
+    assert getattr(d2, name) == pytest.approx(value, abs=5e-5)  # Eq. (5.89)
+
+
+def test_inertia_ratios_eq_5_90(d2):
+    assert d2.i_x == pytest.approx(-0.1559, abs=5e-5)  # Eq. (5.90)
+    assert d2.i_z == pytest.approx(-0.0492, abs=5e-5)
+
+
+def test_zwdot_and_zq_through_mu_eq_5_45_5_46(b747):
+    # an independent route: Z_wdot = -C_L_alphadot / (2 mu), Z_q = -u0 C_L_q / (2 mu)
+    for fc in b747:
+        d = fd.dimensional_derivatives(fc)
+        assert d.Z_wdot == pytest.approx(-fc["CL_alphadot"] / (2 * fc.mu))  # Eq. (5.45)
+        assert d.Z_q == pytest.approx(-fc.u0 * fc["CL_q"] / (2 * fc.mu))  # Eq. (5.46)
+
+
+def test_mach_terms_eq_5_74_5_75(b747):
+    # condition 10 has every Mach derivative non-zero
+    fc = b747.condition(10)
+    d = fd.dimensional_derivatives(fc)
+    base = fd.dimensional_derivatives(fc.replace(CD_M=0.0, CL_M=0.0, Cm_M=0.0))
+    k = fc.Q * fc.S / (fc.mass * fc.u0)
+    assert d.X_u - base.X_u == pytest.approx(-k * fc.mach * fc["CD_M"])  # Eq. (5.75)
+    assert d.Z_u - base.Z_u == pytest.approx(-k * fc.mach * fc["CL_M"])  # Eq. (5.74)
+    assert base.M_u == 0.0
+    assert d.M_u == pytest.approx(fc.Q * fc.S * fc.cbar / (fc.Iy * fc.u0) * fc.mach * fc["Cm_M"])
+
+
+def test_control_derivatives_signs(b747):
+    for fc in b747:
+        d = fd.dimensional_derivatives(fc)
+        assert d.M_de < 0 and d.Z_de < 0  # trailing-edge-down elevator: nose down, lift up
+        assert d.N_dr < 0 and d.Y_dr > 0
+        assert (d.X_dT, d.Z_dT, d.M_dT) == (0.0, 0.0, 0.0)  # not tabulated
+
+
+def test_units_are_documented_for_every_derivative(d2):
+    names = set(d2.as_dict()) - {"u0", "g0", "theta0"}
+    assert names == set(fd.DERIVATIVE_UNITS)

@@ -1,0 +1,217 @@
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import flightdyn as fd
+
+
+def by_name(modes, name):
+    found = [m for m in modes if m.name == name]
+    assert found, f"no {name!r} in {modes}"
+    return found
+
+
+# --- longitudinal, condition 2 --------------------------------------------------
+
+def test_characteristic_polynomial_eq_5_53(fc2):
+    p = fd.characteristic_polynomial(fd.longitudinal(fc2))
+    # notes: 1.1066, 0.7994, 0.0225, 0.0139 from their rounded Z_q, M_q (Eq. 5.51);
+    # the table data give 1.1063, 0.7991: relative tolerance 5e-4
+    np.testing.assert_allclose(p, [1, 1.1066, 0.7994, 0.0225, 0.0139], rtol=5e-4, atol=5e-5)
+
+
+def test_longitudinal_roots_eq_5_54(fc2):
+    ms = fd.modes(fd.longitudinal(fc2))
+    assert [m.name for m in ms] == ["short period", "phugoid"]
+    sp, ph = ms
+    # Eq. (5.54): -0.5515 +/- 0.6880i, -0.00178 +/- 0.1339i (4th figure: notes' rounding)
+    assert sp.eigenvalue.real == pytest.approx(-0.5515, abs=2e-4)
+    assert sp.eigenvalue.imag == pytest.approx(0.6880, abs=2e-4)
+    assert ph.eigenvalue.real == pytest.approx(-0.00178, abs=1e-5)
+    assert ph.eigenvalue.imag == pytest.approx(0.1339, abs=5e-5)
+
+
+def test_damping_frequency_period_eq_5_55_to_5_58(fc2):
+    sp, ph = fd.modes(fd.longitudinal(fc2))
+    assert sp.zeta == pytest.approx(0.6255, abs=2e-4)  # Eq. (5.55)
+    assert ph.zeta == pytest.approx(0.0133, abs=5e-5)
+    assert sp.wn == pytest.approx(0.882, abs=5e-4)  # Eq. (5.56)
+    assert ph.wn == pytest.approx(0.134, abs=5e-4)
+    assert sp.period == pytest.approx(9.13, abs=5e-3)  # Eq. (5.57)
+    assert ph.period == pytest.approx(46.9, abs=0.05)  # Eq. (5.58)
+
+
+def test_scaled_plant_has_the_same_modes(fc2):
+    a = fd.modes(fd.longitudinal(fc2))
+    b = fd.modes(fd.longitudinal(fc2).scaled())
+    assert [m.name for m in a] == [m.name for m in b]
+    for x, y in zip(a, b):
+        assert x.eigenvalue == pytest.approx(y.eigenvalue, rel=1e-9)
+
+
+# --- lateral, condition 2 ---------------------------------------------------------
+
+def test_characteristic_polynomial_eq_5_92(fc2):
+    p = fd.characteristic_polynomial(fd.lateral(fc2))
+    np.testing.assert_allclose(p, [1, 1.4385, 0.8222, 0.7232, 0.0319], rtol=2e-4, atol=5e-5)
+
+
+def test_lateral_roots_eq_5_93(fc2):
+    ms = fd.modes(fd.lateral(fc2))
+    assert [m.name for m in ms] == ["dutch roll", "roll", "spiral"]
+    dr, roll, spiral = ms
+    assert dr.eigenvalue.real == pytest.approx(-0.08066, abs=5e-5)  # Eq. (5.93)
+    assert dr.eigenvalue.imag == pytest.approx(0.7433, abs=5e-5)
+    assert roll.eigenvalue.real == pytest.approx(-1.2308, abs=5e-5)
+    assert spiral.eigenvalue.real == pytest.approx(-0.04641, abs=5e-6)
+    assert roll.eigenvalue.imag == 0 and spiral.eigenvalue.imag == 0
+
+
+def test_dutch_roll_numbers_eq_5_94_to_5_97(fc2):
+    dr = by_name(fd.modes(fd.lateral(fc2)), "dutch roll")[0]
+    assert dr.zeta == pytest.approx(0.1079, abs=5e-5)  # Eq. (5.94)
+    assert dr.wn == pytest.approx(0.7477, abs=5e-5)  # Eq. (5.95)
+    assert dr.period == pytest.approx(8.45, abs=5e-3)  # Eq. (5.96)
+    # Eq. (5.97) prints 1.016 from zeta rounded to 0.1079; unrounded zeta gives 1.0166
+    assert dr.n_half == pytest.approx(1.016, abs=1e-3)
+
+
+def test_times_to_half_amplitude_eq_5_98_5_99(fc2):
+    ms = fd.modes(fd.lateral(fc2))
+    assert by_name(ms, "roll")[0].t_half == pytest.approx(0.563, abs=5e-4)  # Eq. (5.98)
+    assert by_name(ms, "spiral")[0].t_half == pytest.approx(14.93, abs=5e-3)  # Eq. (5.99)
+    for m in ms:
+        assert m.t_double is None
+
+
+# --- every condition: named modes, including the awkward ones ----------------------
+
+@pytest.mark.parametrize("number", ["2", "5", "7", "9", "10"])
+def test_every_condition_gives_a_named_mode_table(b747, number):
+    fc = b747.condition(number)
+    lon = fd.modes(fd.longitudinal(fc))
+    lat = fd.modes(fd.lateral(fc))
+    assert {m.name for m in lon} == {"short period", "phugoid"}
+    assert [m.name for m in lat] == ["dutch roll", "roll", "spiral"]
+    assert sum(len(m.roots) for m in lon) == 4 and sum(len(m.roots) for m in lat) == 4
+    sp = by_name(lon, "short period")
+    assert len(sp) == 1 and sp[0].oscillatory and sp[0].stable
+    text = fd.format_mode_table(lon + lat)
+    assert "short period" in text and "spiral" in text
+
+
+def test_condition_7_phugoid_is_two_real_roots_one_unstable(b747):
+    ph = by_name(fd.modes(fd.longitudinal(b747.condition(7))), "phugoid")
+    assert len(ph) == 2 and not any(m.oscillatory for m in ph)
+    stable, unstable = sorted(ph, key=lambda m: m.eigenvalue.real)
+    assert stable.t_half is not None and stable.t_double is None
+    assert unstable.eigenvalue.real > 0
+    assert unstable.t_double == pytest.approx(math.log(2) / unstable.eigenvalue.real)
+    assert unstable.t_half is None and unstable.zeta is None
+
+
+def test_condition_10_spiral_is_unstable(b747):
+    spiral = by_name(fd.modes(fd.lateral(b747.condition(10))), "spiral")[0]
+    assert spiral.eigenvalue.real > 0 and spiral.t_double > 100
+
+
+@pytest.mark.parametrize(
+    "sm, names",
+    [
+        (0.22, ["short period", "phugoid"]),
+        (0.01, ["short period", "short period", "phugoid"]),  # SP split (below 0.0158)
+        (0.001, ["short period", "short period", "phugoid", "phugoid"]),  # both split
+        (-0.05, ["short period", "phugoid", "third oscillatory"]),  # Fig. 5.7
+    ],
+)
+def test_naming_follows_the_static_margin_locus_fig_5_7(fc2, sm, names):
+    ms = fd.modes(fd.longitudinal(fc2.with_static_margin(sm)))
+    assert [m.name for m in ms] == names
+    if sm < 0:
+        third = by_name(ms, "third oscillatory")[0]
+        assert third.oscillatory
+        assert by_name(ms, "phugoid")[0].eigenvalue.real > 0  # the unstable phugoid root
+
+
+def test_eigenvector_is_normalised_to_its_largest_component(b747):
+    for fc in b747:
+        for plant in (fd.longitudinal(fc).scaled(), fd.lateral(fc).scaled()):
+            for m in fd.modes(plant):
+                v = m.vector
+                k = int(np.argmax(np.abs(v)))
+                assert v[k] == 1.0
+                assert np.max(np.abs(v)) == pytest.approx(1.0)
+                lam = m.eigenvalue
+                np.testing.assert_allclose(plant.A @ v, lam * v, atol=1e-9)
+
+
+def test_generic_matrix_modes():
+    ms = fd.modes([[0.0, 1.0], [-4.0, -0.4]])
+    assert [m.name for m in ms] == ["oscillatory"]
+    assert ms[0].zeta == pytest.approx(0.1) and ms[0].wn == pytest.approx(2.0)
+
+
+# --- spring-mass-damper helpers (Section 5.1) ---------------------------------
+
+def test_zeta_wn_from_m_c_k_eq_5_6_5_7():
+    zeta, wn = fd.damping_ratio_and_frequency(m=2.0, c=4.0, k=8.0)
+    assert zeta == pytest.approx(0.5) and wn == pytest.approx(2.0)
+    with pytest.raises(fd.InputError, match="k"):
+        fd.damping_ratio_and_frequency(m=1.0, c=1.0, k=-1.0)
+
+
+def test_roots_for_three_damping_cases_eq_5_10():
+    l1, l2 = fd.second_order_roots(2.0, 3.0)  # overdamped, Eq. (5.12)
+    assert l1 == pytest.approx(-3 * (2 + math.sqrt(3)))
+    assert l2 == pytest.approx(-3 * (2 - math.sqrt(3)))
+    assert fd.second_order_roots(1.0, 3.0) == (-3.0, -3.0)  # Eq. (5.17)
+    l1, l2 = fd.second_order_roots(0.6, 5.0)  # Eq. (5.21)
+    assert l1 == pytest.approx(complex(-3.0, 4.0)) and l2 == pytest.approx(complex(-3.0, -4.0))
+    assert [fd.damping_case(z) for z in (2, 1, 0.5, 0, -0.1)] == [
+        "overdamped", "critically damped", "underdamped", "undamped", "unstable"]
+
+
+def test_period_time_and_cycles_to_damp_eq_5_25_to_5_27():
+    assert fd.period(0.6, 5.0) == pytest.approx(2 * math.pi / 4.0)  # Eq. (5.25)
+    assert fd.time_to_damp(0.6, 5.0, n=2) == pytest.approx(math.log(2) / 3.0)  # Eq. (5.26)
+    assert fd.time_to_damp(0.6, 5.0, n=10) == pytest.approx(math.log(10) / 3.0)
+    n = fd.cycles_to_damp(0.6)  # Eq. (5.27), independent of wn
+    assert n == pytest.approx(fd.time_to_damp(0.6, 7.0) / fd.period(0.6, 7.0))
+    with pytest.raises(fd.InputError, match="zeta"):
+        fd.period(1.2, 1.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(zeta=st.floats(0.01, 0.99), wn=st.floats(0.01, 100.0))
+def test_property_modes_recover_zeta_and_wn(zeta, wn):
+    m = fd.modes(fd.spring_mass_damper(zeta, wn))
+    assert len(m) == 1 and m[0].oscillatory
+    assert m[0].zeta == pytest.approx(zeta, rel=1e-6)
+    assert m[0].wn == pytest.approx(wn, rel=1e-6)
+    assert m[0].n_half == pytest.approx(fd.cycles_to_damp(zeta), rel=1e-6)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(-3, 3), min_size=16, max_size=16))
+def test_property_conjugate_pairs_are_never_split(entries):
+    A = np.array(entries).reshape(4, 4)
+    ms = fd.modes(A)
+    roots = [r for m in ms for r in m.roots]
+    assert len(roots) == 4
+    np.testing.assert_allclose(np.sort_complex(np.array(roots)),
+                               np.sort_complex(np.linalg.eigvals(A)), atol=1e-5)
+    for m in ms:
+        assert m.eigenvalue.imag >= 0
+
+
+@settings(max_examples=100, deadline=None)
+@given(sm=st.floats(-0.05, 0.30), cnb=st.floats(-0.07, 0.69), clb=st.floats(-0.561, -0.041))
+def test_property_747_modes_always_named_and_complete(fc2, sm, cnb, clb):
+    fc = fc2.with_static_margin(sm).replace(Cn_beta=cnb, Cl_beta=clb)
+    for plant in (fd.longitudinal(fc), fd.lateral(fc)):
+        ms = fd.modes(plant)
+        assert sum(len(m.roots) for m in ms) == 4
+        assert all(m.name for m in ms)

@@ -1,0 +1,149 @@
+import numpy as np
+import pytest
+
+import flightdyn as fd
+
+# Eq. (5.52). Entries (1,2) and (2,2) differ in the 4th figure from the notes
+# (262.4845 vs 262.472, -0.5012 vs -0.5015) because the notes used Z_q = -7.674
+# and M_q = -0.4381 (see test_derivatives); the tolerance below admits that.
+A_552 = np.array([
+    [-0.0212, 0.0466, 0.000, -32.174],
+    [-0.2229, -0.5839, 262.472, 0.0],
+    [0.0001, -0.0018, -0.5015, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+])
+A_559 = np.array([  # Eq. (5.59)
+    [-0.0212, 0.0466, 0.000, -0.1153],
+    [-0.2229, -0.5839, 0.9404, 0.0],
+    [0.0150, -0.5031, -0.5015, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+])
+A_591 = np.array([  # Eq. (5.91)
+    [-0.0999, 0.0000, 32.174, -279.10],
+    [-0.0057, -1.0932, 0.0, 0.2850],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0015, -0.0395, 0.0, -0.2454],
+])
+A_5100 = np.array([  # Eq. (5.100)
+    [-0.0999, 0.0000, 0.1153, -1.0000],
+    [-1.6038, -1.0932, 0.0, 0.2850],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.4089, -0.0395, 0.0, -0.2454],
+])
+
+
+def test_longitudinal_plant_eq_5_52(fc2):
+    lon = fd.longitudinal(fc2)
+    assert lon.states == ("u", "w", "q", "theta")
+    assert lon.inputs == ("delta_e", "delta_T")
+    np.testing.assert_allclose(lon.A, A_552, rtol=1e-3, atol=6e-5)
+
+
+def test_scaled_longitudinal_plant_eq_5_59(fc2):
+    s = fd.longitudinal(fc2).scaled()
+    assert s.states == ("u/u0", "alpha", "q", "theta")
+    # (2,0) prints 0.0150 in the notes; the table data give 0.01518
+    np.testing.assert_allclose(s.A, A_559, rtol=1.5e-3, atol=2e-4)
+
+
+def test_lateral_plant_eq_5_91(fc2):
+    lat = fd.lateral(fc2)
+    assert lat.states == ("v", "p", "phi", "r")
+    assert lat.inputs == ("delta_r", "delta_a")
+    np.testing.assert_allclose(lat.A, A_591, rtol=5e-4, atol=6e-5)
+
+
+def test_scaled_lateral_plant_eq_5_100(fc2):
+    s = fd.lateral(fc2).scaled()
+    assert s.states == ("beta", "p", "phi", "r")
+    np.testing.assert_allclose(s.A, A_5100, rtol=5e-4, atol=6e-5)
+
+
+def test_scaling_is_a_similarity_transform(b747):
+    for fc in b747:
+        for plant in (fd.longitudinal(fc), fd.lateral(fc)):
+            s = plant.scaled()
+            np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(s.A)),
+                                       np.sort_complex(np.linalg.eigvals(plant.A)), rtol=1e-9)
+            np.testing.assert_allclose(s.B, s.scale[:, None] * plant.B)
+            assert s.scaled() is s
+
+
+def test_exact_longitudinal_is_eq_5_44_entry_by_entry(b747):
+    for fc in b747:
+        d = fd.dimensional_derivatives(fc)
+        A = fd.longitudinal(fc).A
+        k = 1 - d.Z_wdot
+        assert A[1, 0] == pytest.approx(d.Z_u / k)  # Eq. (5.44)
+        assert A[1, 2] == pytest.approx((d.u0 + d.Z_q) / k)
+        assert A[2, 1] == pytest.approx(d.M_w + d.M_wdot * d.Z_w / k)
+        assert A[2, 2] == pytest.approx(d.M_q + (d.u0 + d.Z_q) * d.M_wdot / k)
+        B = fd.longitudinal(fc).B
+        assert B[2, 0] == pytest.approx(d.M_de + d.M_wdot * d.Z_de / k)
+
+
+def test_inverse_of_In_eq_5_42_and_5_84(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    In, _, _ = fd.longitudinal_implicit(fc2)
+    k = 1 - d.Z_wdot
+    inv = np.array([[1, 0, 0, 0], [0, 1 / k, 0, 0], [0, d.M_wdot / k, 1, 0], [0, 0, 0, 1]])
+    np.testing.assert_allclose(np.linalg.inv(In), inv)  # Eq. (5.42)
+    In, _, _ = fd.lateral_implicit(fc2)
+    e = 1 - d.i_x * d.i_z
+    inv = np.array([[1, 0, 0, 0], [0, 1 / e, 0, d.i_x / e], [0, 0, 1, 0], [0, d.i_z / e, 0, 1 / e]])
+    np.testing.assert_allclose(np.linalg.inv(In), inv)  # Eq. (5.84)
+
+
+def test_exact_lateral_is_eq_5_85(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    A = fd.lateral(fc2).A
+    e = 1 - d.i_x * d.i_z
+    assert A[1, 1] == pytest.approx((d.L_p + d.i_x * d.N_p) / e)  # Eq. (5.85)
+    assert A[3, 0] == pytest.approx((d.N_v + d.i_z * d.L_v) / e)
+
+
+def test_approximate_forms_eq_5_47_and_5_86(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    lon = fd.longitudinal(fc2, exact=False)
+    assert lon.A[1, 2] == pytest.approx(d.u0)  # Z_q neglected, Eq. (5.47)
+    assert lon.A[2, 2] == pytest.approx(d.M_q + d.u0 * d.M_wdot)
+    lat = fd.lateral(fc2, exact=False)
+    assert lat.A[1, 1] == d.L_p and lat.A[3, 3] == d.N_r  # Eq. (5.86)
+    # the approximations move the roots only a little at condition 2
+    for exact, approx in ((fd.longitudinal(fc2), lon), (fd.lateral(fc2), lat)):
+        e = np.sort_complex(np.linalg.eigvals(exact.A))
+        a = np.sort_complex(np.linalg.eigvals(approx.A))
+        assert np.max(np.abs(e - a) / np.abs(e)) < 0.15
+
+
+def test_singular_In_is_a_clear_error(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    import dataclasses
+
+    with pytest.raises(fd.InputError, match="I_n is singular.*Z_wdot"):
+        fd.longitudinal(dataclasses.replace(d, Z_wdot=1.0))
+    with pytest.raises(fd.InputError, match="I_n is singular"):
+        fd.lateral(dataclasses.replace(d, i_x=2.0, i_z=0.5))
+
+
+def test_bad_arguments(fc2):
+    with pytest.raises(fd.InputError, match="FlightCondition"):
+        fd.longitudinal("b747")
+    with pytest.raises(fd.InputError, match="square"):
+        fd.StateSpace(np.ones((2, 3)), None, ("a", "b"), ("", ""))
+    with pytest.raises(fd.InputError, match="B"):
+        fd.StateSpace(np.eye(2), np.ones((3, 1)), ("a", "b"), ("", ""))
+
+
+def test_matrices_are_read_only(fc2):
+    lon = fd.longitudinal(fc2)
+    with pytest.raises(ValueError):
+        lon.A[0, 0] = 1.0
+
+
+def test_spring_mass_damper_eq_5_29():
+    s = fd.spring_mass_damper(zeta=0.3, wn=2.0, m=4.0)
+    np.testing.assert_allclose(s.A, [[0, 1], [-4.0, -1.2]])  # Eq. (5.29)
+    np.testing.assert_allclose(s.B, [[0], [0.25]])
+    with pytest.raises(fd.InputError, match="wn"):
+        fd.spring_mass_damper(zeta=0.3, wn=0.0)
