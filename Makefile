@@ -10,7 +10,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: setup lab test unit nbval browser homework bench clean
+.PHONY: setup lab test unit nbval browser homework notebooks bench clean
 
 $(STAMP): requirements.txt requirements-dev.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -36,6 +36,9 @@ unit: setup
 nbval: setup
 	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with tests/nbval_sanitize.cfg \
 	    --ignore=notebooks/homework/build
+
+notebooks: setup
+	$(PY) tools/execute_notebooks.py
 
 homework: setup
 	$(PY) tools/make_homework.py

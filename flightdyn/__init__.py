@@ -50,7 +50,10 @@ from .modes import (
     time_to_damp,
 )
 from .report import (
+    ModeTable,
     format_comparisons,
+    format_condition_modes,
+    format_condition_table,
     format_derivatives,
     format_matrix,
     format_mode_table,
@@ -89,7 +92,8 @@ __all__ = [
     "dutch_roll_approximation", "bairstow", "compare", "approximation_table",
     # text output
     "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
-    "mode_table_html", "modes_json", "format_comparisons", "format_derivatives",
+    "mode_table_html", "modes_json", "ModeTable",
+    "format_condition_table", "format_condition_modes", "format_comparisons", "format_derivatives",
     # errors
     "FlightdynError", "DataError", "InputError",
     "__version__",

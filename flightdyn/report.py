@@ -21,6 +21,9 @@ __all__ = [
     "modes_json",
     "format_comparisons",
     "format_derivatives",
+    "ModeTable",
+    "format_condition_table",
+    "format_condition_modes",
 ]
 
 _NA = "-"
@@ -169,3 +172,82 @@ def format_derivatives(derivs, names, decimals: int = 4) -> str:
     return "\n".join(
         f"{n:<{w}} = {_fmt(d[n], f'.{decimals}f'):>10}  [{DERIVATIVE_UNITS[n]}]" for n in names
     )
+
+
+class ModeTable:
+    """A mode table that shows as HTML in a notebook and as fixed-decimal text.
+
+    ``ModeTable(fd.modes(plant))`` as the last line of a cell renders a table; its
+    ``text/plain`` form (what nbval compares) is :func:`format_mode_table`.
+    """
+
+    def __init__(self, modes, title: str = "", decimals: int = 4):
+        self.modes = tuple(modes)
+        self.title = title
+        self.decimals = decimals
+
+    def __str__(self) -> str:
+        body = format_mode_table(self.modes, self.decimals)
+        return f"{self.title}\n{body}" if self.title else body
+
+    def __repr__(self) -> str:
+        return str(self)
+
+    def _repr_html_(self) -> str:
+        cap = f"<b>{html.escape(self.title)}</b>" if self.title else ""
+        return cap + mode_table_html(self.modes, self.decimals)
+
+
+def _grid(header, rows, left: int = 1) -> str:
+    widths = [max(len(str(h)), *(len(str(r[i])) for r in rows)) for i, h in enumerate(header)]
+    def line(cells):
+        return "  ".join(str(c).ljust(widths[i]) if i < left else str(c).rjust(widths[i])
+                         for i, c in enumerate(cells)).rstrip()
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+def format_condition_table(conditions, names=None, decimals: int = 4) -> str:
+    """Flight conditions side by side (one column each), as in Tables 5.3 and 5.4.
+
+    Parameters
+    ----------
+    conditions : iterable of FlightCondition
+    names : sequence of str, optional
+        Coefficient names (rows); default: all of them. The flight state rows
+        (h [ft], M, u0 [ft/s], rho [slug/ft^3], Q [lbf/ft^2], C_L trim, C_L table)
+        always come first.
+    """
+    from .aircraft import COEFFICIENTS
+
+    conditions = list(conditions)
+    names = list(COEFFICIENTS if names is None else names)
+    rows = [
+        ("h [ft]", *(f"{fc.altitude:,.0f}" for fc in conditions)),
+        ("M", *(f"{fc.mach:.3f}" for fc in conditions)),
+        ("u0 [ft/s]", *(f"{fc.u0:.1f}" for fc in conditions)),
+        ("rho [slug/ft^3]", *(f"{fc.rho:.6f}" for fc in conditions)),
+        ("Q [lbf/ft^2]", *(f"{fc.Q:.1f}" for fc in conditions)),
+        ("W [lbf]", *(f"{fc.W:,.0f}" for fc in conditions)),
+        ("CL (trim W/QS)", *(f"{fc['CL']:.4f}" for fc in conditions)),
+        ("CL (table)", *(f"{fc.CL_table:.3f}" for fc in conditions)),
+    ]
+    rows += [(n, *(_fmt(fc[n], f".{decimals}f") for fc in conditions)) for n in names if n != "CL"]
+    return _grid(("condition", *(fc.number for fc in conditions)), rows)
+
+
+def format_condition_modes(conditions, plant_modes) -> str:
+    """One line per mode per condition: the mode tables of several conditions together.
+
+    Parameters
+    ----------
+    conditions : iterable of FlightCondition
+    plant_modes : callable
+        FlightCondition -> tuple of Mode, e.g. ``lambda fc: fd.modes(fd.lateral(fc))``.
+    """
+    header = ("cond.", "mode", "eigenvalue [1/s]", "wn [rad/s]", "zeta", "T [s]",
+              "t_half [s]", "t_double [s]")
+    rows = []
+    for fc in conditions:
+        for r in mode_rows(plant_modes(fc)):
+            rows.append((fc.number, *r[:7]))
+    return _grid(header, rows, left=2)

@@ -1,0 +1,45 @@
+import numpy as np
+
+import flightdyn as fd
+
+
+def test_no_negative_zero_and_fixed_decimals():
+    text = fd.format_matrix(np.array([[-0.0, -1e-9], [2.0, -3.14159]]), decimals=3)
+    assert "-0.000" not in text
+    assert "-3.142" in text and "2.000" in text
+
+
+def test_polynomial_text_eq_5_92(fc2):
+    text = fd.format_polynomial(fd.characteristic_polynomial(fd.lateral(fc2)))
+    assert text.startswith("lambda^4 + 1.4386 lambda^3 + 0.8222 lambda^2")
+    assert text.endswith("= 0")
+
+
+def test_mode_table_marks_what_does_not_apply(b747):
+    text = fd.format_mode_table(fd.modes(fd.longitudinal(b747.condition(7))))
+    phugoid_lines = [line for line in text.splitlines() if line.startswith("phugoid")]
+    assert len(phugoid_lines) == 2
+    assert all(" - " in line for line in phugoid_lines)
+
+
+def test_mode_table_object_shows_text_and_html(b747):
+    table = fd.ModeTable(fd.modes(fd.lateral(b747.condition(10))), title="condition 10")
+    assert repr(table).startswith("condition 10\nmode")
+    html = table._repr_html_()
+    assert "<table" in html and "color:#b00020" in html  # the unstable spiral is marked
+
+
+def test_condition_tables(b747):
+    text = fd.format_condition_table(b747, ["Cm_alpha", "Cn_da"])
+    assert "-0.6290" in text and "-0.0027" in text
+    assert text.splitlines()[0].split() == ["condition", "2", "5", "7", "9", "10"]
+    modes_text = fd.format_condition_modes(b747, lambda fc: fd.modes(fd.lateral(fc)))
+    assert sum(line.startswith("10 ") for line in modes_text.splitlines()) == 3
+
+
+def test_modes_json_round_trips(fc2):
+    import json
+
+    data = json.loads(fd.modes_json(fd.modes(fd.lateral(fc2))))
+    assert data[0]["name"] == "dutch roll" and data[0]["stable"] is True
+    assert data[1]["period"] is None
