@@ -228,6 +228,10 @@ def format_condition_table(conditions, names=None, decimals: int = 4) -> str:
         ("rho [slug/ft^3]", *(f"{fc.rho:.6f}" for fc in conditions)),
         ("Q [lbf/ft^2]", *(f"{fc.Q:.1f}" for fc in conditions)),
         ("W [lbf]", *(f"{fc.W:,.0f}" for fc in conditions)),
+        ("Iy [1e6 slug ft^2]", *(f"{fc.Iy / 1e6:.2f}" for fc in conditions)),
+        ("Ix [1e6 slug ft^2]", *(f"{fc.Ix / 1e6:.2f}" for fc in conditions)),
+        ("Iz [1e6 slug ft^2]", *(f"{fc.Iz / 1e6:.2f}" for fc in conditions)),
+        ("Ixz [1e6 slug ft^2]", *(f"{fc.Ixz / 1e6:.2f}" for fc in conditions)),
         ("CL (trim W/QS)", *(f"{fc['CL']:.4f}" for fc in conditions)),
         ("CL (table)", *(f"{fc.CL_table:.3f}" for fc in conditions)),
     ]
