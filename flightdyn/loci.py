@@ -1,0 +1,613 @@
+"""Parameter loci: eigenvalues of the plant as one coefficient varies (Figs. 5.7, 5.11, 5.12).
+
+:func:`sweep` computes the roots of the longitudinal (Eq. 5.44) or lateral/directional
+(Eq. 5.85) plant matrix over a range of one aerodynamic coefficient, or of the static
+margin (Fig. 5.7), with every root kept in its own column as it moves, and names the
+mode each root belongs to with the rule of :func:`flightdyn.modes`.
+:func:`critical_values` finds where a mode becomes critically damped (an oscillatory
+pair meets the real axis, or forms from two real roots) and where a root crosses the
+imaginary axis (a stability boundary), refined with a bracketing root finder.
+
+Speed. Every entry of I_n and A_n (Eqs. 5.41, 5.82) is affine in any single
+coefficient, and so is the plant A = I_n^-1 A_n for every coefficient except
+C_L_alphadot (which enters I_n through Z_wdot). The plant is therefore built at two
+parameter values and extended as A(p) = A0 + (p - p0) dA; affinity is verified at a
+third value, with fallbacks to an affine I_n, A_n and a stacked solve, then to a
+per-point loop. Eigenvalues come from one stacked ``np.linalg.eigvals`` call.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
+from .errors import InputError
+from .modes import modes
+from .statespace import (
+    StateSpace,
+    lateral,
+    lateral_implicit,
+    longitudinal,
+    longitudinal_implicit,
+)
+
+__all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "PARAMETERS"]
+
+#: Names accepted as ``parameter``: every coefficient and the static margin.
+PARAMETERS = COEFFICIENTS + ("static_margin",)
+_AXES = ("longitudinal", "lateral")
+_N = 4  # states of both aircraft plants
+_PERMS = np.array(list(itertools.permutations(range(_N))))  # (24, 4)
+_CODE = (_PERMS * _N ** np.arange(_N)).sum(axis=1)
+_INDEX = {int(c): k for k, c in enumerate(_CODE)}
+# _COMPOSE[o, r]: index of the permutation PERMS[r][PERMS[o]] (apply o, then r)
+_COMPOSE = [[_INDEX[int((_PERMS[r][_PERMS[o]] * _N ** np.arange(_N)).sum())]
+             for r in range(len(_PERMS))] for o in range(len(_PERMS))]
+_AFFINE_RTOL = 1e-9  # entrywise, relative to the entry's size at the three points
+_XTOL = 1e-10  # absolute tolerance of the refined critical values [parameter units]
+_MAX_DEPTH = 8  # subdivisions of a bracket holding more than one event
+_SUBDIVIDE = 8
+
+
+# -- results --------------------------------------------------------------------
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Locus:
+    """Tracked roots of the plant over a sweep of one parameter.
+
+    Attributes
+    ----------
+    parameter : str
+        The swept coefficient (a name in :data:`flightdyn.COEFFICIENTS`) or
+        ``'static_margin'``.
+    values : ndarray, shape (N,)
+        Parameter values, in the order given [per rad, per unit rate, per Mach, or
+        fraction of cbar for the static margin].
+    eigenvalues : ndarray, shape (N, n), complex
+        Roots of the plant [1/s]. Column k follows one root continuously through the
+        sweep (through coalescence on the real axis and splitting off it); at the
+        first value the columns are in the order of :func:`flightdyn.modes`, a pair
+        as (Im > 0, Im < 0).
+    mode_names : ndarray, shape (N, n), str
+        Name (by :func:`flightdyn.modes`) of the mode the root in each column belongs
+        to at each value: 'short period', 'phugoid', 'third oscillatory',
+        'dutch roll', 'roll', 'spiral', 'roll-spiral'.
+    branch_names : ndarray, shape (n,), str
+        ``mode_names[0]``: the mode each column starts in.
+    oscillatory : ndarray, shape (N, n), bool
+        True where the root is one of a complex pair (by the tolerance of
+        :func:`flightdyn.modes`).
+    axis : str
+        'longitudinal' or 'lateral'.
+    exact : bool
+        True for the exact plants (5.44)/(5.85), False for (5.47)/(5.86).
+    label : str
+        Flight-condition label.
+    method : str
+        How the plants were built: 'affine' (A0 + (p - p0) dA), 'implicit' (affine
+        I_n and A_n, stacked solve) or 'loop' (one plant per value).
+    """
+
+    parameter: str
+    values: np.ndarray
+    eigenvalues: np.ndarray
+    mode_names: np.ndarray
+    branch_names: np.ndarray
+    oscillatory: np.ndarray
+    axis: str
+    exact: bool
+    label: str = ""
+    method: str = "affine"
+
+    @property
+    def stable(self) -> np.ndarray:
+        """(N,) bool: every root has Re < 0 at that value."""
+        return np.all(self.eigenvalues.real < 0, axis=1)
+
+    def __len__(self) -> int:
+        return len(self.values)
+
+    def __repr__(self) -> str:
+        v = self.values
+        return (f"Locus({self.parameter!r} {v[0]:.6g} -> {v[-1]:.6g}, {len(v)} values, "
+                f"{self.axis}, branches={tuple(str(b) for b in self.branch_names)}, "
+                f"method={self.method!r})")
+
+
+@dataclass(frozen=True)
+class CriticalValue:
+    """A parameter value where a mode changes character.
+
+    Attributes
+    ----------
+    value : float
+        The parameter value [units of the parameter].
+    kind : str
+        'critical damping' (an oscillatory pair meets the real axis, or two real
+        roots meet and form a pair) or 'stability boundary' (a root crosses the
+        imaginary axis).
+    mode : str
+        The mode involved, named on the oscillatory side for critical damping and on
+        the stable side for a stability boundary ('short period', 'phugoid',
+        'third oscillatory', 'spiral', 'dutch roll', ...).
+    direction : str
+        In sweep order: 'pair becomes real' / 'pair forms', or 'becomes unstable' /
+        'becomes stable'.
+    eigenvalue : complex
+        The root there [1/s], Im >= 0: the double real root, or i omega (0 for a real
+        root).
+    """
+
+    value: float
+    kind: str
+    mode: str
+    direction: str
+    eigenvalue: complex = 0j
+
+    def __str__(self) -> str:
+        return f"{self.mode}: {self.kind} at {self.value:.6g} ({self.direction})"
+
+
+# -- input checks ---------------------------------------------------------------
+
+def _check_parameter(parameter, axis) -> None:
+    if not isinstance(parameter, str) or parameter not in PARAMETERS:
+        close = difflib.get_close_matches(str(parameter), PARAMETERS, n=1)
+        if not close:
+            lower = {p.lower(): p for p in PARAMETERS}
+            close = [lower[str(parameter).lower()]] if str(parameter).lower() in lower else []
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise InputError(f"parameter: unknown coefficient {parameter!r}{hint}; expected a "
+                         "name in flightdyn.COEFFICIENTS or 'static_margin'")
+    lateral_param = parameter in LATERAL_COEFFICIENTS
+    if lateral_param != (axis == "lateral"):
+        other = "lateral" if lateral_param else "longitudinal"
+        raise InputError(f"parameter: {parameter!r} does not enter the {axis} plant; "
+                         f"use axis={other!r}")
+
+
+def _check_axis(axis) -> None:
+    if axis not in _AXES:
+        raise InputError(f"axis: expected 'longitudinal' or 'lateral', got {axis!r}")
+
+
+def _check_fc(fc) -> None:
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
+
+
+def _check_values(values) -> np.ndarray:
+    try:
+        v = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"values: expected a sequence of numbers, got {values!r}") from None
+    if v.ndim == 0:
+        v = v.reshape(1)
+    if v.ndim != 1:
+        raise InputError(f"values: expected a 1-D sequence, got shape {v.shape}")
+    if v.size == 0:
+        raise InputError("values: the sweep is empty; give at least one value")
+    bad = np.flatnonzero(~np.isfinite(v))
+    if bad.size:
+        raise InputError(f"values: non-finite value {float(v[bad[0]])!r} at index {bad[0]}")
+    return v
+
+
+# -- plants over a parameter ------------------------------------------------------
+
+def _condition(fc: FlightCondition, parameter: str, value: float) -> FlightCondition:
+    if parameter == "static_margin":
+        return fc.with_static_margin(value)  # C_m_alpha = -C_L_alpha SM (Fig. 5.7)
+    return fc.replace(**{parameter: value})
+
+
+class _Family:
+    """Plant matrices A(p) of one flight condition as one parameter varies."""
+
+    def __init__(self, fc, parameter, axis, exact, lo, hi, method="auto"):
+        self.fc, self.parameter, self.axis, self.exact = fc, parameter, axis, exact
+        self._build = longitudinal if axis == "longitudinal" else lateral
+        self.base = self.plant(lo)  # also checks that the plant exists at lo
+        self.method = "loop"
+        if hi == lo or method == "loop":
+            return
+        p2 = lo + 0.381966 * (hi - lo)  # third point, off the midpoint
+        if method in ("auto", "affine"):
+            A0, A1, A2 = self.base.A, self.plant(hi).A, self.plant(p2).A
+            dA = (A1 - A0) / (hi - lo)
+            if _affine(A0, A1, A2, A0 + (p2 - lo) * dA) or method == "affine":
+                self.method, self.p0, self.A0, self.dA = "affine", lo, A0, dA
+                return
+        I0, N0 = self.implicit(lo)
+        I1, N1 = self.implicit(hi)
+        I2, N2 = self.implicit(p2)
+        dI, dN = (I1 - I0) / (hi - lo), (N1 - N0) / (hi - lo)
+        if (_affine(I0, I1, I2, I0 + (p2 - lo) * dI) and _affine(N0, N1, N2, N0 + (p2 - lo) * dN)
+                or method == "implicit"):
+            self.method, self.p0 = "implicit", lo
+            self.I0, self.dI, self.N0, self.dN = I0, dI, N0, dN
+
+    def plant(self, value: float) -> StateSpace:
+        try:
+            return self._build(_condition(self.fc, self.parameter, float(value)), self.exact)
+        except InputError as exc:
+            raise InputError(f"values: at {self.parameter} = {value!r}: {exc}") from None
+
+    def implicit(self, value: float):
+        """I_n, A_n (Eqs. 5.41, 5.82); I_n = 1 for the approximate plants."""
+        fc = _condition(self.fc, self.parameter, float(value))
+        if not self.exact:
+            return np.eye(_N), self._build(fc, exact=False).A
+        In, An, _ = (longitudinal_implicit if self.axis == "longitudinal"
+                     else lateral_implicit)(fc)
+        return In, An
+
+    def matrices(self, values: np.ndarray) -> np.ndarray:
+        """(N, n, n) plant matrices A(values) [1/s]."""
+        values = np.asarray(values, dtype=float)
+        if self.method == "affine":
+            return self.A0 + (values - self.p0)[:, None, None] * self.dA
+        if self.method == "implicit":
+            dp = (values - self.p0)[:, None, None]
+            In, An = self.I0 + dp * self.dI, self.N0 + dp * self.dN
+            det = np.linalg.det(In)
+            bad = np.flatnonzero(~(np.abs(det) > 1e-9))
+            if bad.size:
+                raise InputError(f"values: at {self.parameter} = {values[bad[0]]!r}: I_n is "
+                                 "singular, so the plant x' = A x cannot be formed")
+            return np.linalg.solve(In, An)  # Eq. (5.44) / (5.85): A = I_n^-1 A_n
+        unique, inverse = np.unique(values, return_inverse=True)
+        stack = np.array([self.plant(v).A for v in unique])
+        return stack[inverse.reshape(-1)]
+
+    def state_space(self, A: np.ndarray) -> StateSpace:
+        return dataclasses.replace(self.base, A=A)
+
+
+def _affine(X0, X1, X2, X2_pred) -> bool:
+    scale = np.abs(X0) + np.abs(X1) + np.abs(X2)
+    return bool(np.all(np.abs(X2 - X2_pred) <= _AFFINE_RTOL * scale))
+
+
+def _eigvals(A: np.ndarray) -> np.ndarray:
+    return np.linalg.eigvals(A).astype(complex, copy=False)
+
+
+# -- branch tracking --------------------------------------------------------------
+
+def _best_perm(cost: np.ndarray) -> np.ndarray:
+    """Index of the permutation minimising sum_j cost[..., j, perm[j]]."""
+    total = cost[..., np.arange(_N), _PERMS].sum(axis=-1)  # (..., 24)
+    return np.argmin(total, axis=-1)
+
+
+def _track(raw: np.ndarray, ref: np.ndarray | None = None) -> np.ndarray:
+    """Column order (N, n) with raw[i, order[i]] one continuous root per column.
+
+    Consecutive points are matched by the permutation of least total squared
+    distance (all 24 evaluated at once over the sweep); the relative permutations are
+    then composed. With ``ref`` (n,) the first point's columns follow ``ref``.
+    """
+    n_pts = raw.shape[0]
+    start = 0
+    if ref is not None:  # raw[0, perm[j]] ~ ref[j]
+        start = int(_best_perm(np.abs(raw[0][None, :] - ref[:, None]) ** 2))
+    idx = np.full(n_pts, start)
+    if n_pts > 1:
+        d = np.abs(raw[1:, None, :] - raw[:-1, :, None]) ** 2  # d[i, j, k]: j at i -> k at i+1
+        # where every root's nearest successor has its own index the identity is optimal
+        # (each term of any other permutation's sum is at least the diagonal one)
+        rel = np.zeros(n_pts - 1, dtype=int)
+        todo = np.flatnonzero(np.any(np.argmin(d, axis=2) != np.arange(_N), axis=1))
+        if todo.size:
+            rel[todo] = _best_perm(d[todo])
+        cur = start
+        changes = np.flatnonzero(rel) + 1
+        for k, i in enumerate(changes):
+            cur = _COMPOSE[cur][rel[i - 1]]
+            end = changes[k + 1] if k + 1 < len(changes) else n_pts
+            idx[i:end] = cur
+    return _PERMS[idx]
+
+
+# -- mode names -------------------------------------------------------------------
+
+def _mode_roots(ms) -> tuple[np.ndarray, list[str]]:
+    roots, names = [], []
+    for m in ms:
+        for r in m.roots:
+            roots.append(r)
+            names.append(m.name)
+    return np.array(roots, dtype=complex), names
+
+
+def _names_at(family: _Family, A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Names per column at one point, and the columns in fd.modes order."""
+    roots, names = _mode_roots(modes(family.state_space(A)))
+    perm = _PERMS[_best_perm(np.abs(lam[None, :] - roots[:, None]) ** 2)]  # mode root k -> col
+    out = np.empty(_N, dtype=object)
+    out[perm] = names
+    return out.astype(str), perm
+
+
+def _name_all(family: _Family, A: np.ndarray, lam: np.ndarray, osc: np.ndarray,
+              first=None) -> np.ndarray:
+    """Names (N, n) by fd.modes, called once per run of equal naming signature.
+
+    Longitudinal names, and lateral names with exactly one oscillatory pair, depend
+    only on which roots are paired and on the order of their magnitudes (see the
+    naming rule of :func:`flightdyn.modes`), so they are constant on runs where both
+    are; other lateral points also depend on eigenvectors and are named one by one.
+    """
+    n_pts = lam.shape[0]
+    mag = np.where(osc, np.abs(lam), np.abs(lam.real))
+    order = np.argsort(mag, axis=1, kind="stable")
+    sig = (osc * (1 << np.arange(_N))).sum(axis=1) * _N**_N + (order * _N ** np.arange(_N)).sum(1)
+    own = np.zeros(n_pts, dtype=bool)
+    if family.axis == "lateral":
+        own = osc.sum(axis=1) != 2
+    brk = np.zeros(n_pts + 1, dtype=bool)
+    brk[0] = brk[-1] = True
+    brk[1:-1] = (sig[1:] != sig[:-1]) | own[1:] | own[:-1]
+    edges = np.flatnonzero(brk)
+    names = np.empty((n_pts, _N), dtype="<U20")
+    for a, b in zip(edges[:-1], edges[1:]):
+        rep = a if a == 0 else (a + b - 1) // 2  # away from the run's edges
+        if rep == 0 and first is not None:
+            names[a:b] = first
+        else:
+            names[a:b] = _names_at(family, A[rep], lam[rep])[0]
+    return names
+
+
+def _imag_tol(A: np.ndarray) -> np.ndarray:
+    # the tolerance of flightdyn.modes (modes._imag_tol), one per matrix of the stack
+    return 1e-7 * np.maximum(1.0, np.abs(A).max(axis=(-2, -1)))
+
+
+def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = None):
+    A = family.matrices(values)
+    raw = _eigvals(A)
+    order = _track(raw, ref)
+    lam = np.take_along_axis(raw, order, axis=1)
+    first = None
+    if ref is None:  # start in the order of fd.modes
+        first, perm = _names_at(family, A[0], lam[0])
+        lam, first = lam[:, perm], first[perm]
+    osc = np.abs(lam.imag) > _imag_tol(A)[:, None]
+    names = _name_all(family, A, lam, osc, first)
+    return A, lam, osc, names
+
+
+# -- public API -------------------------------------------------------------------
+
+def sweep(fc: FlightCondition, parameter: str, values, axis: str = "longitudinal",
+          exact: bool = True) -> Locus:
+    """Roots of the plant as one parameter varies, tracked branch by branch.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+        The nominal condition; every other coefficient is held fixed.
+    parameter : str
+        A coefficient name in :data:`flightdyn.COEFFICIENTS` (e.g. ``'Cm_alpha'``,
+        ``'Cl_beta'``, ``'Cn_beta'``) or ``'static_margin'`` (C_m_alpha =
+        -C_L_alpha SM, Fig. 5.7).
+    values : array_like, shape (N,)
+        Parameter values, in sweep order [per rad / per unit rate / fraction of cbar].
+    axis : {'longitudinal', 'lateral'}
+        Plant (5.44) or (5.85) (or (5.47)/(5.86) with ``exact=False``).
+    exact : bool
+
+    Returns
+    -------
+    Locus
+        Eigenvalues (N, 4) [1/s] with continuous columns and the mode name of each
+        root at each value.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: an unknown parameter (with the closest name), a
+        parameter of the other axis, a bad axis, an empty sweep, a non-finite value,
+        or a value at which the plant cannot be formed.
+
+    Examples
+    --------
+    Fig. 5.7: ``sweep(fc, "static_margin", np.linspace(0.22, -0.05, 271))``;
+    Fig. 5.11: ``sweep(fc, "Cl_beta", np.arange(-0.041, -0.5611, -0.04), "lateral")``.
+    """
+    _check_fc(fc)
+    _check_axis(axis)
+    _check_parameter(parameter, axis)
+    v = _check_values(values)
+    family = _Family(fc, parameter, axis, bool(exact), float(v.min()), float(v.max()))
+    return _make_locus(family, v)
+
+
+def _make_locus(family: _Family, v: np.ndarray) -> Locus:
+    _, lam, osc, names = _locus_arrays(family, v)
+    return Locus(
+        parameter=family.parameter, values=_frozen(v), eigenvalues=_frozen(lam),
+        mode_names=_frozen(names), branch_names=_frozen(names[0]), oscillatory=_frozen(osc),
+        axis=family.axis, exact=family.exact, label=family.fc.label, method=family.method,
+    )
+
+
+def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "longitudinal",
+                    n: int = 401, exact: bool = True) -> list[CriticalValue]:
+    """Values of one parameter where a mode is critically damped or neutrally stable.
+
+    The range is sampled at ``n`` points and the roots tracked (:func:`sweep`);
+    every interval where a root changes character is refined with ``brentq`` to
+    1e-10 on a continuous function of the parameter that changes sign there:
+
+    * critical damping (a pair meets the real axis): the discriminant of the
+      characteristic polynomial (Eq. 5.53 / 5.92), prod_{i<j} (lambda_i - lambda_j)^2,
+      whose sign is (-1)^(number of pairs);
+    * a real root crossing zero: a0 = det A = prod lambda_i;
+    * a pair crossing the imaginary axis: the Hurwitz determinant
+      Delta_3 = a3 a2 a1 - a1^2 - a3^2 a0 of lambda^4 + a3 lambda^3 + a2 lambda^2 +
+      a1 lambda + a0 (zero when two roots sum to zero).
+
+    An interval holding more than one event, or where the function does not change
+    sign, is subdivided and tracked again.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    parameter : str
+        As for :func:`sweep`.
+    bounds : (float, float)
+        (start, stop) of the sweep; start > stop sweeps downward (Fig. 5.7: 0.22 to
+        -0.05).
+    axis : {'longitudinal', 'lateral'}
+    n : int
+        Number of sample points (at least 3); events closer together than the
+        sampling are still separated by subdivision, but a pair that becomes real
+        and oscillatory again between two samples is missed.
+    exact : bool
+
+    Returns
+    -------
+    list of CriticalValue
+        In sweep order, from start to stop.
+    """
+    _check_fc(fc)
+    _check_axis(axis)
+    _check_parameter(parameter, axis)
+    start, stop = _check_bounds(bounds)
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
+        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
+    values = np.linspace(start, stop, int(n))
+    family = _Family(fc, parameter, axis, bool(exact), min(start, stop), max(start, stop))
+    A, lam, osc, names = _locus_arrays(family, values)
+    found: list[CriticalValue] = []
+    for i in range(len(values) - 1):
+        if _events(lam[i], lam[i + 1]):
+            found.extend(_refine(family, values[i], values[i + 1], lam[i], lam[i + 1],
+                                 names[i], names[i + 1], 0))
+    sign = 1.0 if stop > start else -1.0
+    found.sort(key=lambda c: sign * c.value)
+    return found
+
+
+def _check_bounds(bounds) -> tuple[float, float]:
+    try:
+        start, stop = (float(x) for x in bounds)
+    except (TypeError, ValueError):
+        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
+    if not (math.isfinite(start) and math.isfinite(stop)):
+        raise InputError(f"bounds: expected finite numbers, got {bounds!r}")
+    if start == stop:
+        raise InputError(f"bounds: start == stop == {start!r}; give two different values")
+    return start, stop
+
+
+# -- critical values: detection and refinement ----------------------------------------
+
+def _events(la: np.ndarray, lb: np.ndarray) -> list[tuple[str, tuple[int, ...]]]:
+    """Events between two tracked rows: ('coalescence' | 'real' | 'pair', columns).
+
+    Uses the exact structure LAPACK returns (real roots have Im exactly 0), which is
+    also the sign structure of the discriminant.
+    """
+    out = []
+    ca, cb = la.imag != 0, lb.imag != 0
+    changed = np.flatnonzero(ca != cb)
+    for k in range(0, len(changed), 2):
+        out.append(("coalescence", tuple(int(c) for c in changed[k:k + 2])))
+    crossed = np.flatnonzero((la.real > 0) != (lb.real > 0))
+    pairs = [int(c) for c in crossed if ca[c] and cb[c]]
+    for c in crossed:
+        if not (ca[c] and cb[c]):
+            out.append(("real", (int(c),)))
+    for k in range(0, len(pairs), 2):
+        out.append(("pair", tuple(pairs[k:k + 2])))
+    return out
+
+
+def _discriminant(lam: np.ndarray) -> float:
+    i, j = np.triu_indices(len(lam), 1)
+    return float(np.real(np.prod((lam[i] - lam[j]) ** 2)))
+
+
+def _constant_coefficient(lam: np.ndarray) -> float:
+    return float(np.real(np.prod(lam)))  # a0 = det A (times (-1)^n)
+
+
+def _hurwitz(lam: np.ndarray) -> float:
+    if len(lam) == 4:
+        _, a3, a2, a1, a0 = np.real(np.poly(lam))
+        return float(a3 * a2 * a1 - a1**2 - a3**2 * a0)  # Routh-Hurwitz Delta_3
+    i, j = np.triu_indices(len(lam), 1)  # Orlando's formula: prod (lambda_i + lambda_j)
+    return float(np.real(np.prod(lam[i] + lam[j])))
+
+
+_FUNCTIONS = {"coalescence": _discriminant, "real": _constant_coefficient, "pair": _hurwitz}
+
+
+def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
+    events = _events(la, lb)
+    if not events:
+        return []
+    if len(events) == 1:
+        kind, cols = events[0]
+        func = _FUNCTIONS[kind]
+
+        def f(p):
+            return func(_eigvals(family.matrices(np.array([p])))[0])
+
+        fa, fb = f(pa), f(pb)
+        root = None
+        if fa == 0.0:
+            root = pa
+        elif fb == 0.0:
+            root = pb
+        elif fa * fb < 0.0:
+            root = brentq(f, pa, pb, xtol=_XTOL, rtol=4 * np.finfo(float).eps)
+        if root is not None:
+            return [_critical(family, kind, cols, root, pa, pb, la, lb, na, nb)]
+    if depth >= _MAX_DEPTH or abs(pb - pa) <= _XTOL:  # unresolved: report the midpoint
+        mid = 0.5 * (pa + pb)
+        return [_critical(family, k, c, mid, pa, pb, la, lb, na, nb) for k, c in events]
+    sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
+    _, lam, _, names = _locus_arrays(family, sub, ref=la)
+    out = []
+    for i in range(_SUBDIVIDE):
+        out.extend(_refine(family, sub[i], sub[i + 1], lam[i], lam[i + 1], names[i],
+                           names[i + 1], depth + 1))
+    return out
+
+
+def _critical(family, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue:
+    c = cols[0]
+    t = 0.0 if pb == pa else (root - pa) / (pb - pa)
+    guess = la[c] + t * (lb[c] - la[c])
+    lam = _eigvals(family.matrices(np.array([root])))[0]
+    at = complex(lam[np.argmin(np.abs(lam - guess))])
+    at = at.conjugate() if at.imag < 0 else at
+    if kind == "coalescence":
+        complex_a = la[c].imag != 0
+        mode = (na if complex_a else nb)[c]
+        direction = "pair becomes real" if complex_a else "pair forms"
+        return CriticalValue(float(root), "critical damping", str(mode), direction,
+                             complex(at.real, 0.0))
+    stable_a = la[c].real < 0
+    mode = (na if stable_a else nb)[c]
+    direction = "becomes unstable" if stable_a else "becomes stable"
+    return CriticalValue(float(root), "stability boundary", str(mode), direction,
+                         complex(0.0, at.imag))

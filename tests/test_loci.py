@@ -1,0 +1,285 @@
+import numpy as np
+import pytest
+
+import flightdyn as fd
+from flightdyn import loci
+from flightdyn.loci import CriticalValue, Locus, critical_values, sweep
+
+
+def plant(fc, parameter, value, axis="longitudinal", exact=True):
+    """The plant built directly, one point, by the core API."""
+    f = fc.with_static_margin(value) if parameter == "static_margin" else fc.replace(
+        **{parameter: value})
+    return (fd.longitudinal if axis == "longitudinal" else fd.lateral)(f, exact)
+
+
+def structure(fc, parameter, value, axis):
+    """(number of complex roots, number of roots with Re > 0) of the direct plant."""
+    lam = np.linalg.eigvals(plant(fc, parameter, value, axis).A)
+    return int(np.sum(lam.imag != 0)), int(np.sum(lam.real > 0))
+
+
+def assert_transition(fc, parameter, axis, cv: CriticalValue, start, stop, delta=1e-7):
+    """The direct plant changes character across cv.value as cv says (in sweep order)."""
+    step = np.sign(stop - start) * delta
+    (ca, ua), (cb, ub) = (structure(fc, parameter, cv.value + s, axis) for s in (-step, step))
+    if cv.kind == "critical damping":
+        assert ua == ub and cb - ca == (-2 if cv.direction == "pair becomes real" else 2), cv
+    else:
+        roots = 1 if cv.eigenvalue.imag == 0 else 2  # a real root or a pair crosses
+        sign = 1 if cv.direction == "becomes unstable" else -1
+        assert ca == cb and ub - ua == sign * roots, cv
+
+
+def same_set(a, b, rtol=1e-9):
+    """Two root sets agree (any order)."""
+    a, b = np.sort_complex(np.asarray(a)), np.sort_complex(np.asarray(b))
+    return np.allclose(a, b, rtol=rtol, atol=rtol * np.max(np.abs(b)))
+
+
+# --- the captions: Fig. 5.7 (static margin), Fig. 5.11 (C_l_beta), Fig. 5.12 (C_n_beta) -----
+
+def test_fig_5_7_static_margin_critical_values(fc2):
+    cvs = critical_values(fc2, "static_margin", (0.22, -0.05))
+    assert [(c.kind, c.mode, c.direction) for c in cvs] == [
+        ("critical damping", "short period", "pair becomes real"),
+        ("critical damping", "phugoid", "pair becomes real"),
+        ("stability boundary", "phugoid", "becomes unstable"),
+        ("critical damping", "third oscillatory", "pair forms"),
+    ]
+    sp, ph, neutral, third = (c.value for c in cvs)
+    # Fig. 5.7 text: short period critically damped at "approximately 0.0158" (4th decimal)
+    assert sp == pytest.approx(0.0158, abs=5e-5)
+    # phugoid at "approximately 0.0021"; the exact plant gives 0.00205 (to 5 decimals)
+    assert ph == pytest.approx(0.0021, abs=1e-4)
+    assert ph == pytest.approx(0.00205, abs=5e-6)
+    # neutrally stable at 0.0: C_m_alpha = 0 makes M_w = 0 and det A = 0 exactly
+    assert neutral == pytest.approx(0.0, abs=1e-9)
+    # third oscillatory mode forms below: -0.014533 on the exact plant (-0.014583 on the
+    # approximate plant (5.47)); the caption gives no number
+    assert third == pytest.approx(-0.01453, abs=1e-5)
+    for c in cvs:
+        assert_transition(fc2, "static_margin", "longitudinal", c, 0.22, -0.05)
+    # the double root of a coalescence is real and, at neutral stability, the root is 0
+    assert cvs[0].eigenvalue.imag == 0 and cvs[0].eigenvalue.real < 0
+    assert cvs[2].eigenvalue == 0
+
+
+def test_fig_5_7_caption_branches(fc2):
+    """One phugoid root goes unstable, the other joins a short-period root (Fig. 5.7)."""
+    loc = sweep(fc2, "static_margin", np.linspace(0.22, -0.05, 271))
+    assert list(loc.branch_names) == ["short period"] * 2 + ["phugoid"] * 2
+    end = loc.mode_names[-1]
+    assert sorted(end[:2]) == ["short period", "third oscillatory"]
+    assert sorted(end[2:]) == ["phugoid", "third oscillatory"]
+    k_unstable = 2 + list(end[2:]).index("phugoid")
+    assert loc.eigenvalues[-1, k_unstable].real > 0 and loc.eigenvalues[-1, k_unstable].imag == 0
+    third = np.flatnonzero(end == "third oscillatory")
+    assert np.isclose(loc.eigenvalues[-1, third[0]], np.conj(loc.eigenvalues[-1, third[1]]))
+    assert loc.eigenvalues[-1, third[0]].imag != 0
+    assert loc.stable[0] and not loc.stable[-1]
+
+
+def test_fig_5_11_dihedral_critical_values(fc2):
+    cvs = critical_values(fc2, "Cl_beta", (-0.041, -0.561), axis="lateral")
+    assert [(c.kind, c.mode, c.direction) for c in cvs] == [
+        ("stability boundary", "spiral", "becomes stable"),
+        ("stability boundary", "dutch roll", "becomes unstable"),
+    ]
+    spiral, dutch = cvs
+    assert spiral.value == pytest.approx(-0.051, abs=5e-4)  # caption, 3 decimals
+    # the spiral root is zero where L_v N_r = L_r N_v, the zero of Eq. (5.109), i.e.
+    # C_l_beta C_n_r = C_l_r C_n_beta: -0.0505 for condition 2
+    assert spiral.value == pytest.approx(fc2["Cl_r"] * fc2["Cn_beta"] / fc2["Cn_r"], abs=1e-9)
+    assert spiral.value == pytest.approx(-0.0505, abs=1e-6)
+    assert dutch.value == pytest.approx(-0.532, abs=5e-4)
+    assert dutch.eigenvalue.real == 0 and dutch.eigenvalue.imag > 0
+    for c in cvs:
+        assert_transition(fc2, "Cl_beta", "lateral", c, -0.041, -0.561)
+
+
+def test_fig_5_12_weathercock_critical_values(fc2):
+    cvs = critical_values(fc2, "Cn_beta", (-0.07, 0.69), axis="lateral")
+    assert [(c.kind, c.mode, c.direction) for c in cvs] == [
+        ("stability boundary", "dutch roll", "becomes stable"),
+        ("stability boundary", "spiral", "becomes unstable"),
+    ]
+    dutch, spiral = cvs
+    assert dutch.value == pytest.approx(-0.032, abs=5e-4)  # "unstable below about -.032"
+    # The caption's 0.6567 is rounded from a coarser computation; the exact plant gives
+    # C_n_beta = C_n_r C_l_beta / C_l_r = 0.65644 (zero of Eq. 5.109), pinned here.
+    assert spiral.value == pytest.approx(0.65644, abs=1e-5)
+    assert spiral.value == pytest.approx(fc2["Cn_r"] * fc2["Cl_beta"] / fc2["Cl_r"], abs=1e-9)
+    for c in cvs:
+        assert_transition(fc2, "Cn_beta", "lateral", c, -0.07, 0.69)
+
+
+def test_figure_sweeps_keep_each_mode_in_its_column(fc2):
+    # the figures' own coarse steps (0.04): names stay with their columns (no swaps)
+    for parameter, values in (("Cl_beta", np.arange(-0.041, -0.5611, -0.04)),
+                              ("Cn_beta", np.arange(-0.07, 0.6901, 0.04))):
+        loc = sweep(fc2, parameter, values, axis="lateral")
+        assert sorted(loc.branch_names) == ["dutch roll", "dutch roll", "roll", "spiral"]
+        assert np.all(loc.mode_names == loc.branch_names[None, :]), parameter
+
+
+# --- tracking -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("parameter, lo, hi, axis", [
+    ("static_margin", 0.22, -0.05, "longitudinal"),
+    ("Cn_p", -1.0, 1.0, "lateral"),  # a roll-spiral pair forms and splits again
+])
+def test_columns_are_continuous_and_are_the_eigenvalues(fc2, parameter, lo, hi, axis):
+    values = np.linspace(lo, hi, 301)
+    loc = sweep(fc2, parameter, values, axis=axis)
+    lam = loc.eigenvalues
+    assert lam.shape == (301, 4) and lam.dtype == complex
+    spread = np.abs(lam).max()
+    steps = np.abs(np.diff(lam, axis=0)).max(axis=0)
+    assert np.all(steps < 0.08 * spread), steps / spread
+    # each row is a permutation of the direct plant's eigenvalues
+    for i in range(0, 301, 20):
+        direct = np.linalg.eigvals(plant(fc2, parameter, values[i], axis).A)
+        assert same_set(lam[i], direct, rtol=1e-7), values[i]
+    # a coalescence happened: some column is complex at one point and real at another
+    assert np.any(loc.oscillatory.any(axis=0) & (~loc.oscillatory).any(axis=0))
+
+
+def test_tracking_across_a_coalescence_without_a_swap():
+    # two roots a +- sqrt(p): a pair for p < 0, two reals for p > 0; LAPACK may return
+    # them in either order, the tracked columns keep the real roots on their side
+    p = np.linspace(-1, 1, 41)
+    raw = np.stack([-1 + np.emath.sqrt(p), -1 - np.emath.sqrt(p), -3 + 0 * p, -5 + 0 * p], 1)
+    shuffled = raw.copy()
+    shuffled[::3] = shuffled[::3][:, [3, 1, 0, 2]]
+    order = loci._track(shuffled)
+    lam = np.take_along_axis(shuffled, order, axis=1)
+    assert np.all(np.abs(np.diff(lam, axis=0)) < 0.5)
+    fixed = np.isin(lam[0], [-3, -5])
+    assert fixed.sum() == 2 and np.all(lam[:, fixed] == lam[:1, fixed])  # never move
+    split = lam[p > 0][:, ~fixed].real + 1  # after the split: one root each side of -1
+    assert np.all(np.sign(split) == np.sign(split[:1])) and np.all(split[0] != 0)
+    assert np.all(np.sort(np.sign(split[0])) == [-1, 1])
+
+
+# --- names, direct plants, fast path ---------------------------------------------------------
+
+@pytest.mark.parametrize("parameter, lo, hi, axis", [
+    ("static_margin", 0.22, -0.05, "longitudinal"),
+    ("Cl_p", -0.5, 0.2, "lateral"),  # two pairs (roll-spiral): named point by point
+    ("Cn_beta", -0.6, 0.69, "lateral"),  # the dutch roll splits into two real roots
+])
+def test_mode_names_agree_with_modes(fc2, parameter, lo, hi, axis):
+    values = np.linspace(lo, hi, 121)
+    loc = sweep(fc2, parameter, values, axis=axis)
+    for i in range(0, 121, 8):
+        ms = fd.modes(plant(fc2, parameter, values[i], axis))
+        for m in ms:
+            for root in m.roots:
+                k = int(np.argmin(np.abs(loc.eigenvalues[i] - root)))
+                assert loc.mode_names[i, k] == m.name, (values[i], ms)
+    assert np.array_equal(loc.branch_names, loc.mode_names[0])
+
+
+def test_first_columns_follow_modes_order(fc2):
+    loc = sweep(fc2, "Cl_beta", [-0.1, -0.2], axis="lateral")
+    ms = fd.modes(fd.lateral(fc2.replace(Cl_beta=-0.1)))
+    expected = [r for m in ms for r in m.roots]
+    np.testing.assert_allclose(loc.eigenvalues[0], expected, rtol=1e-9)
+    assert loc.eigenvalues[0, 0].imag > 0
+
+
+@pytest.mark.parametrize("exact", [True, False])
+def test_locus_equals_direct_plant(fc2, exact):
+    values = np.array([0.3, 0.1, -0.02, -0.2])
+    loc = sweep(fc2, "Cm_alpha", values, exact=exact)
+    assert loc.exact is exact and loc.method == "affine"
+    for v, lam in zip(values, loc.eigenvalues):
+        assert same_set(lam, np.linalg.eigvals(plant(fc2, "Cm_alpha", v, exact=exact).A))
+
+
+@pytest.mark.parametrize("parameter, lo, hi, axis, method", [
+    ("static_margin", 0.22, -0.05, "longitudinal", "affine"),
+    ("Cn_beta", -0.07, 0.69, "lateral", "affine"),
+    ("Cm_alphadot", -10.0, 0.0, "longitudinal", "affine"),  # enters I_n, A stays affine
+    ("CL_alphadot", -20.0, 20.0, "longitudinal", "implicit"),  # 1/(1 - Z_wdot): not affine
+])
+def test_fast_path_equals_loop(fc2, parameter, lo, hi, axis, method):
+    values = np.linspace(lo, hi, 41)
+    fast = loci._Family(fc2, parameter, axis, True, min(lo, hi), max(lo, hi))
+    slow = loci._Family(fc2, parameter, axis, True, min(lo, hi), max(lo, hi), method="loop")
+    assert fast.method == method and slow.method == "loop"
+    A_fast, A_slow = fast.matrices(values), slow.matrices(values)
+    np.testing.assert_allclose(A_fast, A_slow, rtol=1e-10, atol=1e-12 * np.abs(A_slow).max())
+    a, b = loci._make_locus(fast, values), loci._make_locus(slow, values)
+    np.testing.assert_allclose(a.eigenvalues, b.eigenvalues, rtol=1e-7, atol=1e-9)
+    assert np.array_equal(a.mode_names, b.mode_names)
+
+
+def test_forced_affine_is_wrong_for_CL_alphadot(fc2):
+    # the affinity check is what keeps CL_alphadot off the affine path
+    values = np.linspace(-20.0, 20.0, 5)
+    forced = loci._Family(fc2, "CL_alphadot", "longitudinal", True, -20.0, 20.0,
+                          method="affine")
+    direct = np.array([plant(fc2, "CL_alphadot", v).A for v in values])
+    assert not np.allclose(forced.matrices(values), direct, rtol=1e-9, atol=0)
+
+
+def test_hurwitz_determinant_is_orlando_product():
+    lam = np.array([-0.5 + 0.7j, -0.5 - 0.7j, 0.2, -1.3])
+    i, j = np.triu_indices(4, 1)
+    assert loci._hurwitz(lam) == pytest.approx(np.real(np.prod(lam[i] + lam[j])), rel=1e-12)
+    assert loci._hurwitz(np.array([0.3j, -0.3j, -1.0, -2.0])) == pytest.approx(0, abs=1e-12)
+
+
+def test_single_value_and_result_types(fc2):
+    loc = sweep(fc2, "Cn_beta", 0.1, axis="lateral")
+    assert isinstance(loc, Locus) and len(loc) == 1 and loc.method == "loop"
+    assert same_set(loc.eigenvalues[0], np.linalg.eigvals(plant(fc2, "Cn_beta", 0.1,
+                                                                 "lateral").A))
+    assert not loc.eigenvalues.flags.writeable and not loc.values.flags.writeable
+    with pytest.raises(AttributeError):
+        loc.parameter = "Cl_beta"
+
+
+# --- bad input ------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"parameter": "Cl_bta", "axis": "lateral"}, r"parameter: unknown.*'Cl_bta'.*'Cl_beta'"),
+    ({"parameter": "cn_beta", "axis": "lateral"}, r"did you mean 'Cn_beta'"),
+    ({"parameter": "Cl_beta"}, r"parameter: 'Cl_beta' does not enter the longitudinal.*'lateral'"),
+    ({"parameter": "static_margin", "axis": "lateral"}, r"parameter: .*axis='longitudinal'"),
+    ({"axis": "lat"}, r"axis: expected 'longitudinal' or 'lateral', got 'lat'"),
+    ({"values": []}, r"values: the sweep is empty"),
+    ({"values": [0.1, np.nan]}, r"values: non-finite value nan at index 1"),
+    ({"values": [0.1, np.inf]}, r"values: non-finite"),
+    ({"values": ["a"]}, r"values: expected a sequence of numbers"),
+    ({"values": [[0.1, 0.2]]}, r"values: expected a 1-D"),
+])
+def test_sweep_bad_input(fc2, kwargs, match):
+    args = {"parameter": "static_margin", "values": [0.1, 0.2], "axis": "longitudinal"}
+    args.update(kwargs)
+    with pytest.raises(fd.InputError, match=match):
+        sweep(fc2, **args)
+
+
+@pytest.mark.parametrize("bounds, n, match", [
+    ((0.1, 0.1), 401, r"bounds: start == stop"),
+    ((0.1,), 401, r"bounds: expected \(start, stop\)"),
+    ((0.1, np.nan), 401, r"bounds: expected finite"),
+    ((0.2, 0.1), 2, r"n: expected an integer"),
+    ((0.2, 0.1), 10.5, r"n: expected an integer"),
+])
+def test_critical_values_bad_input(fc2, bounds, n, match):
+    with pytest.raises(fd.InputError, match=match):
+        critical_values(fc2, "static_margin", bounds, n=n)
+
+
+def test_singular_plant_names_the_value(fc2):
+    # 1 - Z_wdot = 0 at C_L_alphadot = 2 u0 / (cbar QS/(m u0)): no explicit plant there
+    d = fd.dimensional_derivatives(fc2)
+    singular = fc2["CL_alphadot"] * (1.0 / d.Z_wdot)
+    with pytest.raises(fd.InputError, match=r"values: at CL_alphadot = .*singular"):
+        sweep(fc2, "CL_alphadot", [0.0, singular])
+    with pytest.raises(fd.InputError, match="fc: expected a FlightCondition"):
+        sweep("b747", "Cl_beta", [0.1], axis="lateral")
