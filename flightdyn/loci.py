@@ -244,7 +244,7 @@ class _Family:
         try:
             return self._build(_condition(self.fc, self.parameter, float(value)), self.exact)
         except InputError as exc:
-            raise InputError(f"values: at {self.parameter} = {value!r}: {exc}") from None
+            raise InputError(f"values: at {self.parameter} = {float(value)!r}: {exc}") from None
 
     def implicit(self, value: float):
         """I_n, A_n (Eqs. 5.41, 5.82); I_n = 1 for the approximate plants."""
@@ -266,12 +266,20 @@ class _Family:
             det = np.linalg.det(In)
             bad = np.flatnonzero(~(np.abs(det) > 1e-9))
             if bad.size:
-                raise InputError(f"values: at {self.parameter} = {values[bad[0]]!r}: I_n is "
+                at = float(values[bad[0]])
+                raise InputError(f"values: at {self.parameter} = {at!r}: I_n is "
                                  "singular, so the plant x' = A x cannot be formed")
             return np.linalg.solve(In, An)  # Eq. (5.44) / (5.85): A = I_n^-1 A_n
         unique, inverse = np.unique(values, return_inverse=True)
         stack = np.array([self.plant(v).A for v in unique])
         return stack[inverse.reshape(-1)]
+
+    def scaled(self, A: np.ndarray) -> np.ndarray:
+        """D A D^-1 with the dimensionless states of Eq. (5.59) / (5.100): the same
+        eigenvalues, and dgeev converges in fewer sweeps on the better-scaled matrix."""
+        d = np.ones(_N)
+        d[: 2 if self.axis == "longitudinal" else 1] = 1.0 / self.base.u0
+        return d[:, None] * A / d[None, :]  # Eq. (5.59) / (5.100)
 
     def state_space(self, A: np.ndarray) -> StateSpace:
         return dataclasses.replace(self.base, A=A)
@@ -380,7 +388,7 @@ def _imag_tol(A: np.ndarray) -> np.ndarray:
 
 def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = None):
     A = family.matrices(values)
-    raw = _eigvals(A)
+    raw = _eigvals(family.scaled(A))
     order = _track(raw, ref)
     lam = np.take_along_axis(raw, order, axis=1)
     first = None
@@ -557,6 +565,10 @@ def _hurwitz(lam: np.ndarray) -> float:
     return float(np.real(np.prod(lam[i] + lam[j])))
 
 
+def _roots_at(family: _Family, p: float) -> np.ndarray:
+    return _eigvals(family.scaled(family.matrices(np.array([p]))))[0]
+
+
 _FUNCTIONS = {"coalescence": _discriminant, "real": _constant_coefficient, "pair": _hurwitz}
 
 
@@ -569,7 +581,7 @@ def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
         func = _FUNCTIONS[kind]
 
         def f(p):
-            return func(_eigvals(family.matrices(np.array([p])))[0])
+            return func(_roots_at(family, p))
 
         fa, fb = f(pa), f(pb)
         root = None
@@ -597,7 +609,7 @@ def _critical(family, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue
     c = cols[0]
     t = 0.0 if pb == pa else (root - pa) / (pb - pa)
     guess = la[c] + t * (lb[c] - la[c])
-    lam = _eigvals(family.matrices(np.array([root])))[0]
+    lam = _roots_at(family, root)
     at = complex(lam[np.argmin(np.abs(lam - guess))])
     at = at.conjugate() if at.imag < 0 else at
     if kind == "coalescence":
