@@ -261,13 +261,14 @@ def _name_longitudinal(roots):
 
 
 def _name_lateral(roots, sys: StateSpace):
-    scale = np.asarray(sys.scale)
+    # eigenvector content is judged in the scaled states (beta, p, phi, r) of Eq. (5.100)
+    to_scaled = np.array([1.0 / sys.u0, 1.0, 1.0, 1.0]) / np.asarray(sys.scale)
     pairs = [k for k, r in enumerate(roots) if r[2]]
     reals = [k for k, r in enumerate(roots) if not r[2]]
     names = {}
 
     def content(k):  # |beta|, |p|, |phi|, |r| of the scaled eigenvector
-        v = np.abs(roots[k][1] * scale)
+        v = np.abs(roots[k][1] * to_scaled)
         return v / max(v.max(), 1e-300)
 
     if len(pairs) == 2:

@@ -44,12 +44,16 @@ def test_damping_frequency_period_eq_5_55_to_5_58(fc2):
     assert ph.period == pytest.approx(46.9, abs=0.05)  # Eq. (5.58)
 
 
-def test_scaled_plant_has_the_same_modes(fc2):
-    a = fd.modes(fd.longitudinal(fc2))
-    b = fd.modes(fd.longitudinal(fc2).scaled())
-    assert [m.name for m in a] == [m.name for m in b]
-    for x, y in zip(a, b):
-        assert x.eigenvalue == pytest.approx(y.eigenvalue, rel=1e-9)
+@pytest.mark.parametrize("change", [{}, {"Cn_beta": -0.42}, {"Cn_beta": -0.07}])
+def test_scaled_plant_has_the_same_modes(fc2, change):
+    # Cn_beta = -0.42: all four lateral roots real, named from eigenvector content
+    fc = fc2.replace(**change)
+    for plant in (fd.longitudinal(fc), fd.lateral(fc)):
+        a = fd.modes(plant)
+        b = fd.modes(plant.scaled())
+        assert [m.name for m in a] == [m.name for m in b]
+        for x, y in zip(a, b):
+            assert x.eigenvalue == pytest.approx(y.eigenvalue, rel=1e-9)
 
 
 # --- lateral, condition 2 ---------------------------------------------------------
