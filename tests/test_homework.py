@@ -81,6 +81,9 @@ def test_master_structure(path):
         text = "".join(o.get("text", "") for o in cell.outputs)
         assert text.startswith("ok  "), f"cell {i}: check did not print ok"
     assert "widgets" not in nb.metadata
+    for i, cell in enumerate(nb.cells):  # streams coalesced (stable diffs)
+        names = [o.name for o in cell.get("outputs", []) if o.output_type == "stream"]
+        assert len(names) == len(set(names)), f"cell {i}: stream outputs not coalesced"
 
 
 def _answer_names(cell) -> list[str]:

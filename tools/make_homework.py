@@ -27,7 +27,7 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 from nbconvert.exporters import NotebookExporter
-from nbconvert.preprocessors import Preprocessor
+from nbconvert.preprocessors import CoalesceStreamsPreprocessor, Preprocessor
 from traitlets.config import Config
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -183,6 +183,8 @@ def execute_master(path: Path, timeout: int = 300) -> float:
     start = time.perf_counter()
     execute(nb, path.parent, timeout=timeout)
     elapsed = time.perf_counter() - start
+    # one stream output per cell and stream name: how the kernel flushed is not content
+    nb, _ = CoalesceStreamsPreprocessor().preprocess(nb, {})
     nb.metadata.pop("widgets", None)
     nbformat.write(nb, path)
     return elapsed
