@@ -36,6 +36,7 @@ from .approximations import (
 from .atmosphere import G0, Atmosphere, atmosphere
 from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
+from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
 from .modes import (
     Mode,
     characteristic_polynomial,
@@ -49,6 +50,7 @@ from .modes import (
     second_order_roots,
     time_to_damp,
 )
+from .phasors import Phasor, lag_deg, phasor
 from .report import (
     ModeTable,
     format_comparisons,
@@ -62,6 +64,21 @@ from .report import (
     mode_table_html,
     modes_json,
 )
+from .response import (
+    ModalExpansion,
+    Response,
+    doublet_input,
+    forced_response,
+    free_response,
+    modal_expansion,
+    mode_initial_condition,
+    pulse_input,
+    simulate,
+    spring_mass_damper_family,
+    spring_mass_damper_response,
+    step_input,
+    unit_perturbation,
+)
 from .statespace import (
     StateSpace,
     lateral,
@@ -72,6 +89,16 @@ from .statespace import (
 )
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name):
+    # fd.plotting / fd.widgets import matplotlib and ipywidgets only when first used,
+    # so the command line and the compute API stay light
+    if name in ("plotting", "widgets"):
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'flightdyn' has no attribute {name!r}")
 
 __all__ = [
     # data and atmosphere
@@ -90,6 +117,15 @@ __all__ = [
     "Approximation", "Comparison", "short_period_approximation", "phugoid_approximation",
     "lanchester_phugoid", "roll_approximation", "spiral_approximation",
     "dutch_roll_approximation", "bairstow", "compare", "approximation_table",
+    # time responses and phasors
+    "Response", "ModalExpansion", "free_response", "simulate", "forced_response",
+    "step_input", "pulse_input", "doublet_input", "modal_expansion", "mode_initial_condition",
+    "unit_perturbation", "spring_mass_damper_response", "spring_mass_damper_family",
+    "Phasor", "phasor", "lag_deg",
+    # parameter loci
+    "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values",
+    # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
+    "plotting", "widgets",
     # text output
     "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
     "mode_table_html", "modes_json", "ModeTable",
