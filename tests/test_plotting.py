@@ -1,0 +1,294 @@
+"""flightdyn.plotting: each plot returns its artists, updates them in place, leaks nothing."""
+
+import subprocess
+import sys
+
+import matplotlib
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import flightdyn as fd
+from flightdyn import loci, phasors, plotting, response
+
+
+def _rc():
+    # a snapshot that does not resolve the 'backend' entry (reading it may import pyplot)
+    return {k: dict.__getitem__(matplotlib.rcParams, k) for k in matplotlib.rcParams}
+
+
+@pytest.fixture(autouse=True)
+def _no_global_state():
+    """No pyplot figure is created and no rcParam changes, in any test of this file."""
+    from matplotlib._pylab_helpers import Gcf
+
+    before = _rc()
+    nums = list(Gcf.figs)
+    yield
+    assert list(Gcf.figs) == nums
+    assert _rc() == before
+
+
+def test_import_changes_no_rcparams_and_loads_no_pyplot():
+    code = (
+        "import matplotlib, sys\n"
+        "rc = lambda: {k: dict.__getitem__(matplotlib.rcParams, k) for k in matplotlib.rcParams}\n"
+        "before = rc()\n"
+        "import flightdyn.plotting, flightdyn.widgets\n"
+        "assert rc() == before, 'rcParams changed at import'\n"
+        "assert 'matplotlib.pyplot' not in sys.modules, 'pyplot imported'\n"
+        "print('ok')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "ok"
+
+
+@pytest.fixture(scope="module")
+def lon(fc2):
+    return fd.longitudinal(fc2).scaled()
+
+
+def _t_x(lon, t_end=20.0, n=201):
+    t = np.linspace(0.0, t_end, n)
+    return t, response.free_response(lon, response.unit_perturbation(lon, "alpha"), t)
+
+
+def test_response_returns_named_lines_and_updates_the_same_ones(lon):
+    t, x = _t_x(lon)
+    drawn = plotting.plot_response(t, x, states=lon.states, units=lon.state_units)
+    assert isinstance(drawn.figure, Figure) and drawn.owns_figure
+    assert set(drawn.lines) == {"u/u0", "alpha", "q", "theta"}
+    assert drawn.lines["alpha"].get_label() == r"$\alpha$ [rad]"
+    assert drawn.lines["q"].get_label() == r"$q$ [rad/s]"
+    np.testing.assert_array_equal(drawn.lines["alpha"].get_ydata(), x[:, 1])
+    lines_before = dict(drawn.lines)
+    x2 = 0.5 * x
+    drawn.update(t, x2)
+    for s, line in drawn.lines.items():
+        assert line is lines_before[s]
+    np.testing.assert_array_equal(drawn.lines["theta"].get_ydata(), x2[:, 3])
+    assert drawn.status.get_text() == ""
+    assert drawn.axes[0].get_xlim() == (0.0, 20.0)
+
+
+def test_response_from_a_response_object_and_separate_panels(lon):
+    t = np.linspace(0.0, 10.0, 101)
+    r = response.simulate(lon, t, x0=response.unit_perturbation(lon, "alpha"))
+    drawn = plotting.plot_response(r, separate=True)
+    assert len(drawn.axes) == 4
+    assert drawn.axes[1].get_ylabel() == r"$\alpha$ [rad]"
+    assert drawn.lines["q"].axes is drawn.axes[2]
+    np.testing.assert_array_equal(drawn.lines["q"].get_ydata(), r.x[:, 2])
+
+
+def test_unstable_response_keeps_a_readable_range_and_says_so(fc2):
+    plant = fd.longitudinal(fc2.with_static_margin(-0.04)).scaled()
+    t = np.linspace(0.0, 400.0, 401)
+    r = response.simulate(plant, t, x0=response.unit_perturbation(plant, "alpha"))
+    assert not r.stable
+    drawn = plotting.plot_response(r)
+    lo, hi = drawn.axes[0].get_ylim()
+    assert np.nanmax(np.abs(r.x)) > 1e3  # the data run far off ...
+    assert max(abs(lo), abs(hi)) <= 6.0 * 1.0 * 1.25  # ... the view stays near growth * x0
+    assert drawn.clipped
+    text = drawn.status.get_text()
+    assert text.startswith("unstable: phugoid") and "time to double" in text
+    assert "clipped" in text
+
+
+def test_status_label_from_modes(fc2):
+    ms = fd.modes(fd.longitudinal(fc2.with_static_margin(-0.04)))
+    unstable = [m for m in ms if not m.stable]
+    text = plotting.status_label(unstable)
+    assert text == f"unstable: phugoid, t_double = {unstable[0].t_double:.3g} s"
+    assert plotting.status_label([]) == ""
+
+
+def test_two_time_scales_have_their_own_windows(lon):
+    ts, xs = _t_x(lon, 20.0)
+    tl, xl = _t_x(lon, 600.0)
+    drawn = plotting.plot_two_time_scales((ts, xs), (tl, xl), states=lon.states,
+                                          units=lon.state_units)
+    assert drawn.short.axes[0].get_xlim() == (0.0, 20.0)
+    assert drawn.long.axes[0].get_xlim() == (0.0, 600.0)
+    line = drawn.long.lines["theta"]
+    drawn.update((ts, xs), (tl, -xl))
+    assert drawn.long.lines["theta"] is line
+    np.testing.assert_array_equal(line.get_ydata(), -xl[:, 3])
+
+
+def test_spring_mass_damper_family_fig_5_3():
+    zetas = [0.0, 0.1, 0.2, 0.4, 0.7]
+    t_hat = np.linspace(0.0, 20.0, 201)
+    family = response.spring_mass_damper_family(zetas, t_hat)
+    drawn = plotting.plot_damping_family(t_hat, family, zetas)
+    assert [ln.get_label() for ln in drawn.lines] == [rf"$\zeta$ = {z:g}" for z in zetas]
+    assert drawn.ax.get_xlabel() == r"$\hat{t} = \omega_n t$"
+    first = drawn.lines[0]
+    velocity = response.spring_mass_damper_family(zetas, t_hat, "velocity")
+    drawn.update(t_hat, velocity)
+    assert drawn.lines[0] is first
+    np.testing.assert_array_equal(first.get_ydata(), velocity[0])
+    with pytest.raises(ValueError):
+        drawn.update(t_hat, velocity[:2])
+
+
+def test_phasor_arrows_point_at_the_components(lon):
+    ms = fd.modes(lon)
+    ph = phasors.phasor(lon, ms[0])
+    drawn = plotting.plot_phasor(ph, title="short period")
+    for s, v in zip(ph.states, ph.values):
+        assert drawn.arrows[s].xy == pytest.approx((v.real, v.imag))
+    assert drawn.circle.get_xydata()[:, 0].max() == pytest.approx(1.0)
+    assert drawn.labels["alpha"].get_text() == r"$\alpha$"
+    arrow = drawn.arrows["theta"]
+    ph2 = phasors.phasor(lon, ms[1])
+    drawn.update(ph2, title="phugoid")
+    assert drawn.arrows["theta"] is arrow
+    k = ph2.states.index("theta")
+    assert arrow.xy == pytest.approx((ph2.values[k].real, ph2.values[k].imag))
+    assert drawn.title.get_text() == "phugoid"
+    assert drawn.note.get_text() == ""
+
+
+def test_phasor_from_plain_values_is_scaled_to_the_largest():
+    drawn = plotting.plot_phasor([2.0, 1j, -1.0 - 1.0j, 0.01], states=("beta", "p", "r", "phi"))
+    assert drawn.arrows["beta"].xy == pytest.approx((1.0, 0.0))
+    assert drawn.arrows["p"].xy == pytest.approx((0.0, 0.5))
+    # a component too small to see (cf. u/u0 in Fig. 5.5) is named, not drawn
+    assert not drawn.arrows["phi"].get_visible()
+    assert drawn.note.get_text() == r"too small to see: $\phi$ (0.005)"
+
+
+@pytest.fixture(scope="module")
+def lon_locus(fc2):
+    return loci.sweep(fc2, "static_margin", np.linspace(0.30, -0.05, 141))
+
+
+def test_root_locus_branches_coloured_by_mode_with_markers(fc2, lon_locus):
+    crit = loci.critical_values(fc2, "static_margin", (0.30, -0.05))
+    drawn = plotting.plot_root_locus(lon_locus, critical=crit)
+    N, n = lon_locus.eigenvalues.shape
+    segs = drawn.branches.get_segments()
+    assert len(segs) == (N - 1) * n
+    # segment k of branch j starts at eigenvalues[k, j]
+    j, k = 2, 10
+    start = segs[j * (N - 1) + k][0]
+    z = lon_locus.eigenvalues[k, j]
+    assert start == pytest.approx([z.real, z.imag])
+    colors = drawn.branches.get_colors()
+    expected = matplotlib.colors.to_rgba(plotting.mode_color(lon_locus.mode_names[k, j]))
+    assert tuple(colors[j * (N - 1) + k]) == pytest.approx(expected)
+    np.testing.assert_allclose(drawn.start.get_offsets(),
+                               np.column_stack([lon_locus.eigenvalues[0].real,
+                                                lon_locus.eigenvalues[0].imag]))
+    # a direction arrow per branch, pointing the way the parameter moves
+    assert len(drawn.arrows) == n and all(a.get_visible() for a in drawn.arrows)
+    # critical values: both roots of a pair marked, numbered labels
+    n_points = sum(2 if c.eigenvalue.imag else 1 for c in crit)
+    assert len(drawn.critical.get_offsets()) == n_points
+    assert [t.get_text() for t in drawn.critical_labels if t.get_visible()][:2] == ["1", "1"]
+    # the legend names the modes of Fig. 5.7
+    labels = [t.get_text() for t in drawn.legend.get_texts()]
+    assert {"short period", "phugoid", "third oscillatory"} <= set(labels)
+
+
+def test_root_locus_zoom_frames_the_slow_roots(lon_locus):
+    drawn = plotting.plot_root_locus(lon_locus)
+    assert drawn.zoom_ax is not None
+    x0, x1 = drawn.zoom_ax.get_xlim()
+    y0, y1 = drawn.zoom_ax.get_ylim()
+    phugoid = lon_locus.eigenvalues[0, 2]  # nominal-ish phugoid, |lambda| ~ 0.13
+    assert x0 < phugoid.real < x1 and y0 < phugoid.imag < y1
+    short = lon_locus.eigenvalues[0, 0]
+    assert not (x0 < short.real < x1 and y0 < short.imag < y1)
+    mx0, mx1 = drawn.ax.get_xlim()
+    assert (x1 - x0) < 0.5 * (mx1 - mx0)
+    # an inset when the caller gives one axes
+    fig = plotting.new_figure()
+    ax = fig.add_subplot()
+    inset = plotting.plot_root_locus(lon_locus, ax=ax)
+    assert inset.zoom_ax in ax.child_axes
+
+
+def test_root_locus_current_point_moves_in_place(fc2, lon_locus):
+    drawn = plotting.plot_root_locus(lon_locus)
+    marker = drawn.current
+    ms = fd.modes(fd.longitudinal(fc2.with_static_margin(0.05)))
+    roots = [r for m in ms for r in m.roots]
+    drawn.update(roots, [m.name for m in ms for _ in m.roots], value=0.05)
+    assert drawn.current is marker
+    np.testing.assert_allclose(marker.get_offsets(),
+                               np.column_stack([np.real(roots), np.imag(roots)]))
+    np.testing.assert_allclose(drawn.zoom_parts["current"].get_offsets(),
+                               marker.get_offsets())
+    assert drawn.value_text.get_text() == "static margin = 0.05"
+
+
+def test_set_locus_reuses_artists(fc2, lon_locus, b747):
+    drawn = plotting.plot_root_locus(lon_locus)
+    branches = drawn.branches
+    other = loci.sweep(b747.condition(5), "static_margin", np.linspace(0.30, -0.05, 71))
+    drawn.set_locus(other)
+    assert drawn.branches is branches
+    assert len(branches.get_segments()) == 70 * 4
+
+
+def test_lateral_locus_fig_5_11(fc2):
+    locus = loci.sweep(fc2, "Cl_beta", np.arange(-0.041, -0.5611, -0.04), axis="lateral")
+    drawn = plotting.plot_root_locus(locus)
+    assert "C_{l_\\beta}" in drawn.ax.get_title()
+    labels = {t.get_text() for t in drawn.legend.get_texts()}
+    assert {"dutch roll", "roll", "spiral"} <= labels
+
+
+def test_mode_colours_are_fixed_per_name():
+    assert plotting.mode_color("phugoid") == plotting.MODE_COLORS["phugoid"]
+    assert len(set(plotting.MODE_COLORS.values())) == len(plotting.MODE_COLORS)
+    assert plotting.mode_color("no such mode") == plotting.mode_color("another")
+
+
+def test_roots_plot_rescales_in_steps():
+    drawn = plotting.plot_roots([-0.3 + 0.95j, -0.3 - 0.95j], label="underdamped")
+    assert drawn.extent == 2.0
+    pts = drawn.points
+    drawn.update([-0.35 + 0.9j, -0.35 - 0.9j])
+    assert drawn.extent == 2.0  # small moves keep the view
+    drawn.update([-29.0, -0.2], label="overdamped")
+    assert drawn.points is pts and drawn.extent >= 29.0 / 1.6
+    assert drawn.label.get_text() == "overdamped"
+
+
+def test_blitting_gives_the_same_pixels_as_a_full_draw(lon):
+    t, x = _t_x(lon, n=101)
+    drawn = plotting.plot_response(t, x, states=lon.states, units=lon.state_units)
+    canvas = drawn.figure.canvas
+    bm = plotting.BlitManager(canvas, drawn.animated)
+    assert bm.update() == "full"
+    lims = drawn.axes[0].get_ylim()
+    x2 = x.copy()
+    x2[:, 2] *= 0.9  # q: not the largest state, the limits stay
+    drawn.update(t, x2)
+    assert drawn.axes[0].get_ylim() == lims
+    assert bm.update() == "blit"
+    blitted = np.asarray(canvas.buffer_rgba()).copy()
+    assert bm.update(full=True) == "full"
+    np.testing.assert_array_equal(np.asarray(canvas.buffer_rgba()), blitted)
+    drawn.update(t, 3.0 * x)  # the y-limits change: a full draw
+    assert bm.update() == "full"
+    # savefig still draws the animated lines
+    png = drawn._repr_png_()
+    assert png[:4] == b"\x89PNG"
+    bm.disconnect()
+    assert not drawn.lines["q"].get_animated()
+
+
+def test_given_axes_are_used_and_not_owned(lon):
+    fig = plotting.new_figure()
+    ax = fig.add_subplot()
+    t, x = _t_x(lon, n=51)
+    drawn = plotting.plot_response(t, x, states=lon.states, ax=ax)
+    assert drawn.axes == (ax,) and drawn.figure is fig and not drawn.owns_figure
+    assert drawn._repr_png_() is None
