@@ -8,6 +8,7 @@ file, the condition and the field; nothing is silently defaulted.
 from __future__ import annotations
 
 import math
+import os
 import tomllib
 import warnings
 from collections.abc import Mapping
@@ -30,8 +31,10 @@ __all__ = [
     "load_aircraft",
 ]
 
-#: Folder holding the aircraft data files shipped with the project.
-DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+#: Folder searched for aircraft data files by name: the project's ``data/``, or the
+#: folder named by the environment variable ``FLIGHTDYN_DATA_DIR`` (read at import).
+DATA_DIR = Path(os.environ.get("FLIGHTDYN_DATA_DIR")
+                or Path(__file__).resolve().parent.parent / "data")
 
 #: Longitudinal coefficients (Table 5.3), per radian / per unit rate / per Mach.
 LONGITUDINAL_COEFFICIENTS = (
