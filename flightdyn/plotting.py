@@ -57,6 +57,7 @@ __all__ = [
     "plot_roots",
     "plot_phasor",
     "plot_root_locus",
+    "locus_view",
 ]
 
 #: Colour of each mode name (the same in every figure of the package).
@@ -209,6 +210,23 @@ def _readable_ylim(values: np.ndarray, cap: float | None) -> tuple[tuple[float, 
     if bottom >= 0 and top > 0:
         bottom = -step
     return (bottom, top), clipped
+
+
+def _sticky(current, wanted, values, cap):
+    """The current limits if the data still fit in them and fill 40 % of them."""
+    lo, hi = map(float, current)
+    w_lo, w_hi = wanted
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0 or hi <= lo:
+        return wanted
+    v_lo, v_hi = min(float(v.min()), 0.0), max(float(v.max()), 0.0)
+    if cap is not None:
+        v_lo, v_hi = max(v_lo, -cap), min(v_hi, cap)
+    fits = lo <= v_lo and v_hi <= hi
+    if fits and (w_hi - w_lo) >= 0.4 * (hi - lo):
+        return lo, hi
+    return wanted
 
 
 def new_figure(figsize=(8.0, 4.5), dpi: float = 100.0, **kwargs) -> Figure:
@@ -464,6 +482,9 @@ class TimeResponsePlot(_Drawn):
     growth: float = 5.0
     clipped: bool = False
     _panel_of: dict = field(default_factory=dict)
+    #: Keep the current y-limits while the new data fit and fill at least 40 % of them
+    #: (fewer rescales, so fewer full redraws, while a slider is dragged).
+    sticky: bool = True
 
     @property
     def animated(self) -> list:
@@ -512,6 +533,8 @@ class TimeResponsePlot(_Drawn):
             cap = self.growth * ref if unstable else None
             ylim, clipped = _readable_ylim(x_arr[:, cols], cap)
             self.clipped |= clipped
+            if self.sticky:
+                ylim = _sticky(ax.get_ylim(), ylim, x_arr[:, cols], cap)
             ax.set_ylim(*ylim)
         if status is None:
             status = _response_status(resp, self.clipped) if resp is not None else ""
@@ -884,7 +907,7 @@ def plot_roots(eigenvalues, *, ax=None, names=None, label: str = "", grid: bool 
     if title:
         ax.set_title(title, fontsize=10)
     text = ax.text(0.03, 0.96, label, transform=ax.transAxes, ha="left", va="top",
-                   fontsize=10, zorder=5)
+                   fontsize=10, zorder=5, bbox=dict(fc="white", ec="none", alpha=0.85, pad=2))
     ax.set_aspect("equal", adjustable="box")
     s_grid = SPlaneGrid(ax) if grid else None
     drawn = RootsPlot(ax.figure, ax, pts, text, s_grid, owns, extent=0.0)
@@ -1106,6 +1129,12 @@ def _main_box(ev: np.ndarray):
     return (x0 - 0.08 * w, x1 + 0.08 * w), (-1.1 * ymax, 1.1 * ymax)
 
 
+def locus_view(eigenvalues):
+    """Main-view limits ((x0, x1), (y0, y1)) [1/s] that :func:`plot_root_locus` uses for
+    these roots: all of them, the imaginary axis, symmetric in Im, with margins."""
+    return _main_box(np.asarray(eigenvalues, dtype=complex))
+
+
 def _critical_points(critical):
     """[(eigenvalues (complex array), label)] from pairs or CriticalValue-like objects."""
     out = []
@@ -1229,6 +1258,15 @@ class LocusPlot(_Drawn):
 
     set_current = update
 
+    def set_view(self, xlim, ylim) -> None:
+        """Main-view limits [1/s] (and its grid); marks ``stale_static`` if they changed."""
+        xlim, ylim = tuple(map(float, xlim)), tuple(map(float, ylim))
+        if xlim != tuple(self.ax.get_xlim()) or ylim != tuple(self.ax.get_ylim()):
+            self.stale_static = True
+        self.ax.set_xlim(*xlim)
+        self.ax.set_ylim(*ylim)
+        self.grids[0].set_view(xlim, ylim)
+
     def set_critical(self, critical) -> None:
         """Mark critical values: pairs (eigenvalues, label) or CriticalValue-like objects.
 
@@ -1281,18 +1319,15 @@ class LocusPlot(_Drawn):
         _place_arrows(self.arrows, ev, names, None)
         (x0, x1), (y0, y1) = _main_box(ev)
         if rescale == "grow":
+            # enlarge (by a fifth more than needed, so the next moves fit) or keep
             (cx0, cx1), (cy0, cy1) = self.ax.get_xlim(), self.ax.get_ylim()
-            if x0 < cx0 or x1 > cx1 or y0 < cy0 or y1 > cy1:
-                x0, x1 = min(x0, cx0), max(x1, cx1)
-                y0, y1 = min(y0, cy0), max(y1, cy1)
-            else:
-                (x0, x1), (y0, y1) = (cx0, cx1), (cy0, cy1)
+            w, h = cx1 - cx0, cy1 - cy0
+            x0 = cx0 if x0 >= cx0 else x0 - 0.2 * w
+            x1 = cx1 if x1 <= cx1 else x1 + 0.2 * w
+            y0 = cy0 if y0 >= cy0 else y0 - 0.2 * h
+            y1 = cy1 if y1 <= cy1 else y1 + 0.2 * h
         if rescale:
-            if (x0, x1) != tuple(self.ax.get_xlim()) or (y0, y1) != tuple(self.ax.get_ylim()):
-                self.stale_static = True
-            self.ax.set_xlim(x0, x1)
-            self.ax.set_ylim(y0, y1)
-            self.grids[0].set_view((x0, x1), (y0, y1))
+            self.set_view((x0, x1), (y0, y1))
         if self.zoom_parts:
             if rescale is True:
                 box = (self.zoom if self.zoom not in ("auto", None, True)

@@ -1,0 +1,184 @@
+"""Benchmark: one slider update of each explorer vs rebuilding its figure, same run.
+
+Run: ``.venv/bin/python benchmarks/bench_widgets.py [--rounds 15]``
+
+For each explorer of :mod:`flightdyn.widgets` (Agg canvas, the Image fallback) a
+slider is "dragged" through a sequence of nearby values; per value it times, rounds
+interleaved so that machine load hits all of them alike:
+
+* compute: ``explorer.compute()`` alone (flightdyn's physics for the new value);
+* update (draw): compute + put the data in the same artists + ``figure.canvas.draw()``;
+* update (blit): compute + artists + restore the cached background and
+  ``draw_artist`` the changing artists (what the explorers do on a slider move);
+* rebuild: compute + a new Figure with every plot built from scratch +
+  ``canvas.draw()`` (the naive baseline, e.g. ``interact`` with ``plt.subplots``);
+* png: encoding the Agg buffer for the Image widget (the fallback's extra cost; an
+  ipympl canvas sends a diff image instead).
+
+It prints the medians and the ratios rebuild / update. Goals: compute <= 5 ms, update
+(blit) >= 5x faster than a rebuild. It checks that the blitted pixels equal a full draw
+and that the current-root marker holds the computed roots, and exits non-zero if not.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+# Small (4x4) linear algebra: idle BLAS threads only add wake-up latency on a busy
+# 2-core machine (see bench_response.py). Time single-threaded unless the caller sets it.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from flightdyn import plotting, widgets  # noqa: E402
+
+GOAL_COMPUTE = 5e-3  # s
+GOAL_RATIO = 5.0
+
+
+def _cases():
+    """(label, factory, control name, drag values): small steps, like a slider drag."""
+    return [
+        ("spring-mass-damper (zeta)", lambda: widgets.spring_mass_damper_explorer(
+            backend="image"), "zeta", np.round(np.arange(0.30, 0.60, 0.01), 2)),
+        ("longitudinal (static margin)", lambda: widgets.longitudinal_explorer(
+            backend="image"), "static_margin", np.round(np.arange(0.22, 0.07, -0.005), 3)),
+        ("lateral (Cn_beta)", lambda: widgets.lateral_explorer(backend="image"), "Cn_beta",
+         np.round(np.arange(0.150, 0.300, 0.002), 3)),
+        ("root locus (static margin)", lambda: widgets.root_locus_explorer(backend="image"),
+         "value", np.round(np.arange(0.22, 0.07, -0.005), 3)),
+    ]
+
+
+def _set(ex, name, value):
+    """Set a control without firing the explorer's own update."""
+    ex._suspend = True
+    try:
+        ex.controls[name].value = float(value)
+    finally:
+        ex._suspend = False
+
+
+def _rebuild(ex, state):
+    """A new figure with the explorer's plots built from scratch, drawn once."""
+    other = copy.copy(ex)
+    size = tuple(ex.figure.get_size_inches())
+    other.figure = plotting.new_figure(figsize=size)
+    other._build(state)
+    other.figure.canvas.draw()
+    return other.figure
+
+
+def bench(label, make, control, values, rounds):
+    ex = make()
+    canvas = ex.figure.canvas
+    times = {k: [] for k in ("compute", "draw", "blit", "rebuild", "png")}
+    ok = True
+    hows = []
+    k = 0
+    for _ in range(rounds):
+        v = values[k % len(values)]
+        k += 1
+        _set(ex, control, v)
+        t0 = time.perf_counter()
+        state = ex.compute()
+        times["compute"].append(time.perf_counter() - t0)
+
+        v = values[k % len(values)]
+        k += 1
+        _set(ex, control, v)
+        t0 = time.perf_counter()
+        ex._apply(ex.compute())
+        canvas.draw()  # a full draw; the draw event re-caches the background
+        times["draw"].append(time.perf_counter() - t0)
+
+        v = values[k % len(values)]
+        k += 1
+        _set(ex, control, v)
+        t0 = time.perf_counter()
+        state = ex.compute()
+        ex._apply(state)
+        how = ex.redraw()  # blit (or a full draw if limits changed)
+        times["blit"].append(time.perf_counter() - t0)
+        hows.append(how)
+        if how == "blit":
+            blitted = np.asarray(canvas.buffer_rgba()).copy()
+            canvas.draw()
+            if not np.array_equal(blitted, np.asarray(canvas.buffer_rgba())):
+                print(f"FAIL {label}: blitted pixels differ from a full draw at {v}")
+                ok = False
+        marker = _current_marker(ex)
+        if marker is not None:
+            want = np.sort_complex(np.asarray(state["roots"], dtype=complex))
+            got = marker.get_offsets()
+            got = np.sort_complex(got[:, 0] + 1j * got[:, 1])
+            if not np.allclose(got, want, atol=1e-12):
+                print(f"FAIL {label}: the current marker does not hold the roots at {v}")
+                ok = False
+
+        t0 = time.perf_counter()
+        widgets._png_of_buffer(canvas)
+        times["png"].append(time.perf_counter() - t0)
+
+        t0 = time.perf_counter()
+        _rebuild(ex, ex.compute())
+        times["rebuild"].append(time.perf_counter() - t0)
+    med = {key: statistics.median(val) for key, val in times.items()}
+    ex.close()
+    return med, ok, hows.count("full")
+
+
+def _current_marker(ex):
+    if hasattr(ex, "locus_plot"):
+        return ex.locus_plot.current
+    if hasattr(ex, "locus_plots"):
+        return ex.locus_plots["Cl_beta"].current
+    if hasattr(ex, "roots_plot"):
+        return ex.roots_plot.points
+    return None
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=15)
+    args = parser.parse_args(argv)
+    print("flightdyn.widgets: one slider update vs rebuilding the figure (Agg, medians)")
+    print(f"  rounds: {args.rounds} per explorer; "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")
+    header = (f"  {'explorer':30s} {'compute':>9s} {'upd/draw':>9s} {'upd/blit':>9s} "
+              f"{'rebuild':>9s} {'png':>8s}  {'rebuild/draw':>12s} {'rebuild/blit':>12s}"
+              "  full redraws")
+    print(header)
+    ok_all, notes = True, []
+    for label, make, control, values in _cases():
+        med, ok, fulls = bench(label, make, control, values, args.rounds)
+        ok_all &= ok
+        r_draw = med["rebuild"] / med["draw"]
+        r_blit = med["rebuild"] / med["blit"]
+        ms = {k: v * 1e3 for k, v in med.items()}
+        print(f"  {label:30s} {ms['compute']:7.2f}ms {ms['draw']:7.1f}ms {ms['blit']:7.1f}ms "
+              f"{ms['rebuild']:7.1f}ms {ms['png']:6.1f}ms  {r_draw:11.1f}x {r_blit:11.1f}x"
+              f"  {fulls}/{args.rounds}")
+        if med["compute"] > GOAL_COMPUTE:
+            notes.append(f"{label}: compute {ms['compute']:.2f} ms above the goal of "
+                         f"{GOAL_COMPUTE * 1e3:g} ms")
+        if r_blit < GOAL_RATIO:
+            notes.append(f"{label}: update {r_blit:.1f}x faster than a rebuild, below the "
+                         f"goal of {GOAL_RATIO:g}x")
+    print(f"  goals: compute <= {GOAL_COMPUTE * 1e3:g} ms; rebuild/blit >= {GOAL_RATIO:g}x")
+    for n in notes:
+        print("NOTE: " + n)
+    return 0 if ok_all else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
