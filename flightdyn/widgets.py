@@ -80,6 +80,17 @@ _N_LONG = 601
 _SHORT_WINDOWS = (5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 60.0)
 _LONG_WINDOWS = (60.0, 120.0, 180.0, 240.0, 300.0, 400.0, 600.0, 900.0, 1200.0)
 _figure_numbers = itertools.count(1)
+#: Fixed subplot margins of the explorers' figures (fractions of the figure). A fixed
+#: layout rather than constrained layout: the layout engine cost more than the whole
+#: draw, on every full redraw.
+_MARGINS = {
+    "smd": dict(left=0.065, right=0.985, bottom=0.11, top=0.93, wspace=0.2, hspace=0.3),
+    "longitudinal": dict(left=0.06, right=0.98, bottom=0.065, top=0.965, wspace=0.32,
+                         hspace=0.3),
+    "lateral": dict(left=0.06, right=0.98, bottom=0.065, top=0.965, wspace=0.22,
+                    hspace=0.3),
+    "locus": dict(left=0.07, right=0.99, bottom=0.11, top=0.93, wspace=0.16),
+}
 
 
 # -- backend and figure ---------------------------------------------------------------
@@ -112,7 +123,7 @@ def _make_figure(figsize, backend: str):
     if backend == "ipympl":
         from ipympl.backend_nbagg import Canvas, FigureManager
 
-        fig = Figure(figsize=figsize, layout="constrained")
+        fig = Figure(figsize=figsize, layout="none")
         canvas = Canvas(fig)
         FigureManager(canvas, next(_figure_numbers))
         canvas.header_visible = False
@@ -121,7 +132,7 @@ def _make_figure(figsize, backend: str):
         canvas.toolbar_position = "left"
         canvas._closed = False
         return fig, canvas
-    fig = plotting.new_figure(figsize=figsize)
+    fig = plotting.new_figure(figsize=figsize, layout="none")
     view = W.Image(format="png")
     view.layout.max_width = "100%"
     return fig, view
@@ -219,6 +230,13 @@ def _fmt_lambda(lam: complex) -> str:
     return f"{lam.real:.4f}"
 
 
+def _critical_text(c) -> str:
+    """'short period: critical damping at 0.0158 (pair becomes real)': fixed decimals
+    (a boundary at a static margin of 0 comes out as +-1e-17, which must not print)."""
+    value = 0.0 if abs(c.value) < 5e-9 else c.value
+    return f"{c.mode}: {c.kind} at {value:.4f} ({c.direction})"
+
+
 def _windows(ms, fast_names, slow_names):
     """Short and long time windows [s] from the nominal modes (fixed per condition)."""
     def scale(m):
@@ -273,7 +291,6 @@ class Explorer:
         self._plots: list = []
         self._blit = None
         self._suspend = False
-        self._laid_out = False
         self.state: dict = {}
         self.timings = {"compute": 0.0, "apply": 0.0, "draw": 0.0}
         self.last_error: str | None = None
@@ -326,7 +343,7 @@ class Explorer:
     def _apply(self, state: dict) -> None:
         raise NotImplementedError
 
-    def update(self, full: bool = False, relayout: bool = False) -> None:
+    def update(self, full: bool = False) -> None:
         """Recompute for the current control values and redraw the same artists."""
         t0 = time.perf_counter()
         try:
@@ -343,29 +360,17 @@ class Explorer:
         self.mode_table.value = state.get("mode_table_html", "")
         self.status.value = state.get("status_html", "")
         t2 = time.perf_counter()
-        self.redraw(full, relayout)
+        self.redraw(full)
         t3 = time.perf_counter()
         self.timings = {"compute": t1 - t0, "apply": t2 - t1, "draw": t3 - t2}
         self.updates += 1
 
-    def redraw(self, full: bool = False, relayout: bool = False) -> str:
-        """Blit the changed artists (full draw if limits/static artists changed).
-
-        The constrained layout is computed on the first draw and with ``relayout``
-        (a new locus parameter), then frozen: a full redraw after a slider move or a
-        condition change does not pay for the layout again.
-        """
-        full = full or relayout or any(p.stale_static for p in self._plots)
+    def redraw(self, full: bool = False) -> str:
+        """Blit the changed artists (full draw if limits/static artists changed)."""
+        full = full or any(p.stale_static for p in self._plots)
         for p in self._plots:
             p.stale_static = False
-        fig = self.figure
-        if relayout or not self._laid_out:
-            fig.set_layout_engine("constrained")
-            how = self._blit.update(full=True)
-            fig.set_layout_engine("none")
-            self._laid_out = True
-        else:
-            how = self._blit.update(full)
+        how = self._blit.update(full)
         if self.backend == "image":
             self._view.value = _png_of_buffer(self.figure.canvas)
         return how
@@ -449,7 +454,7 @@ class SpringMassDamperExplorer(Explorer):
 
     def _build(self, state):
         fig = self.figure
-        gs = fig.add_gridspec(2, 2, width_ratios=[1.6, 1.0])
+        gs = fig.add_gridspec(2, 2, width_ratios=[1.6, 1.0], **_MARGINS["smd"])
         ax_x = fig.add_subplot(gs[0, 0])
         ax_v = fig.add_subplot(gs[1, 0], sharex=ax_x)
         ax_r = fig.add_subplot(gs[:, 1])
@@ -605,7 +610,8 @@ class LongitudinalExplorer(_AircraftExplorer):
 
     def _build(self, s):
         fig = self.figure
-        gs = fig.add_gridspec(2, 4, height_ratios=[1.0, 1.15], width_ratios=[0.8, 0.8, 1.2, 1.0])
+        gs = fig.add_gridspec(2, 4, height_ratios=[1.0, 1.15], width_ratios=[0.8, 0.8, 1.2, 1.0],
+                              **_MARGINS["longitudinal"])
         a_short = fig.add_subplot(gs[0, 0:2])
         a_long = fig.add_subplot(gs[0, 2:4])
         p1 = fig.add_subplot(gs[1, 0])
@@ -660,7 +666,7 @@ class LongitudinalExplorer(_AircraftExplorer):
         t_s, t_l = cd["t_short"][-1], cd["t_long"][-1]
         headline = f"{fc.label}, static margin = {sm:.4f}"
         locus = cd["locus"]
-        crit = "; ".join(str(c) for c in cd["critical"]) or "none"
+        crit = "; ".join(_critical_text(c) for c in cd["critical"]) or "none"
         summary = "\n".join([
             f"{fc.label}: static margin = {sm:.4f} (nominal {fc.static_margin:.4f})",
             f"response to alpha(0) = 1 rad over 0-{t_s:g} s and 0-{t_l:g} s: "
@@ -824,7 +830,8 @@ class LateralExplorer(_AircraftExplorer):
 
     def _build(self, s):
         fig = self.figure
-        gs = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.2], width_ratios=[0.8, 1.1, 1.1])
+        gs = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.2], width_ratios=[0.8, 1.1, 1.1],
+                              **_MARGINS["lateral"])
         a_short = fig.add_subplot(gs[0, 0:2])
         a_long = fig.add_subplot(gs[0, 2])
         ph = fig.add_subplot(gs[1, 0])
@@ -882,7 +889,7 @@ class LateralExplorer(_AircraftExplorer):
                     "Cn_beta": self._locus(fc, "Cn_beta", a)}
 
         def crit_text(name):
-            return "; ".join(str(c) for c in loci_now[name][1]) or "none"
+            return "; ".join(_critical_text(c) for c in loci_now[name][1]) or "none"
 
         la, lb = loci_now["Cl_beta"][0], loci_now["Cn_beta"][0]
         headline = f"{fc.label}, Cl_beta = {a:.4f}, Cn_beta = {b:.4f}"
@@ -1042,7 +1049,7 @@ class RootLocusExplorer(_AircraftExplorer):
 
     def _build(self, s):
         fig = self.figure
-        ax, zoom = fig.subplots(1, 2, width_ratios=[1.4, 1.0])
+        ax, zoom = fig.subplots(1, 2, width_ratios=[1.4, 1.0], gridspec_kw=_MARGINS["locus"])
         self.locus_plot = plotting.plot_root_locus(
             s["locus"], ax=ax, zoom_ax=zoom, current=s["roots"], current_names=s["names"],
             value=s["value"], critical=s["critical"])
@@ -1069,8 +1076,7 @@ class RootLocusExplorer(_AircraftExplorer):
                 c["value"].step = step
             finally:
                 self._suspend = False
-            # new tick labels (another parameter's scale): lay the figure out again
-            self.update(full=True, relayout=name == "parameter")
+            self.update(full=True)
             return
         if name == "range":
             lo, hi = c["range"].value
@@ -1101,7 +1107,7 @@ class RootLocusExplorer(_AircraftExplorer):
         unstable = _unstable(ms)
         status = plotting.status_label(unstable)
         table = format_mode_table(ms)
-        lines = [f"{k + 1}. {c}" for k, c in enumerate(crit)]
+        lines = [f"{k + 1}. {_critical_text(c)}" for k, c in enumerate(crit)]
         headline = f"{fc.label}, {p} = {v:.4f}"
         summary = "\n".join([
             f"{fc.label}: {p} = {v:.4f} (nominal {self._nominal(fc, p):.4f}), {axis} plant",
@@ -1111,7 +1117,8 @@ class RootLocusExplorer(_AircraftExplorer):
             *[f"  {line}" for line in lines],
             table,
         ])
-        items = "".join(f"<li>{html.escape(str(c))}</li>" for c in crit) or "<li>none</li>"
+        items = ("".join(f"<li>{html.escape(_critical_text(c))}</li>" for c in crit)
+                 or "<li>none</li>")
         color = "#b00020" if unstable else "#1b5e20"
         return {
             "fc": fcv, "parameter": p, "value": v, "start": start, "stop": stop,

@@ -274,7 +274,8 @@ def test_root_locus_critical_values_listed_and_marked(rl_ex, fc2):
     crit = loci.critical_values(fc2, "static_margin", (0.30, -0.05))
     assert [c.value for c in rl_ex.state["critical"]] == pytest.approx([c.value for c in crit])
     html = rl_ex.critical_html.value
-    assert "short period: critical damping at 0.015792" in html  # Fig. 5.7: ~0.0158
+    assert "short period: critical damping at 0.0158 (pair becomes real)" in html  # Fig. 5.7
+    assert "phugoid: stability boundary at 0.0000 (becomes unstable)" in html  # not 1e-17
     marked = rl_ex.locus_plot.critical.get_offsets()
     assert len(marked) == sum(2 if c.eigenvalue.imag else 1 for c in crit)
     rl_ex.controls["value"].value = 0.1
