@@ -25,10 +25,12 @@ def execute(path: Path, timeout: int = 120) -> float:
     start = time.perf_counter()
     client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}},
-                            store_widget_state=False)
+                            store_widget_state=False, record_timing=False)
     client.execute()
     elapsed = time.perf_counter() - start
     nb.metadata.pop("widgets", None)
+    for cell in nb.cells:  # no timestamps: small, reviewable diffs
+        cell.metadata.pop("execution", None)
     nbformat.write(nb, path)
     return elapsed
 
