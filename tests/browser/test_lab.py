@@ -1,0 +1,646 @@
+"""The notebooks as students meet them: JupyterLab in a (headless) browser.
+
+For each section notebook (``notebooks/0*.ipynb``; the probe notebook in
+``tests/browser/fixtures/`` when there is none yet, or the paths/globs in the environment
+variable ``FLIGHTDYN_BROWSER_NOTEBOOKS``, comma-separated, relative to the repo):
+
+1. open it in JupyterLab, Run -> Run All Cells, wait for the kernel to be idle;
+2. no error output, no widget that failed to render, no page error;
+3. for every explorer (``.flightdyn-explorer``), for every slider in it
+   (``flightdyn-control-<name>``): ArrowRight on the focused handle, then a value typed
+   into the readout; each must change the readout and the figure's pixels;
+4. keypress -> changed pixels, median of 5 moves per explorer, is reported (goal 100 ms,
+   failure above 1000 ms);
+5. screenshots before/after go to ``test-artifacts/browser/``; with
+   ``FLIGHTDYN_UPDATE_SCREENSHOTS=1`` one small PNG per explorer is rewritten in
+   ``docs/screenshots/``.
+
+Run: ``.venv/bin/python -m pytest -q -rs -s tests/browser`` (see docs/browser-tests.md).
+"""
+
+from __future__ import annotations
+
+import glob
+import io
+import os
+import re
+import shutil
+import statistics
+import time
+from pathlib import Path
+
+import pytest
+from browser_harness import (
+    ARTIFACTS,
+    BUDGET_S,
+    LATENCY_FAIL_MS,
+    PROBE,
+    REPO,
+    SCREENSHOTS,
+)
+
+LATENCY_MOVES = 5
+FIGURE_TIMEOUT_S = 10.0  # a figure not drawn (canvas >= 50 x 50 px) by then fails
+PIXEL_TIMEOUT_S = 5.0  # a move whose figure has not changed by then fails
+UPDATE_SCREENSHOTS = os.environ.get("FLIGHTDYN_UPDATE_SCREENSHOTS", "") not in ("", "0")
+DOC_SCREENSHOT_WIDTH = 720  # [px] committed screenshots are scaled down to this width
+
+
+def discover() -> tuple[list[Path], str]:
+    """The notebooks to run, and a sentence saying where the list came from."""
+    spec = os.environ.get("FLIGHTDYN_BROWSER_NOTEBOOKS", "").strip()
+    if spec:
+        found: list[Path] = []
+        for part in filter(None, (p.strip() for p in spec.split(","))):
+            hits = sorted(glob.glob(part if os.path.isabs(part) else str(REPO / part)))
+            found += [Path(h) for h in hits if h.endswith(".ipynb")]
+        return found, f"FLIGHTDYN_BROWSER_NOTEBOOKS={spec!r}: {len(found)} notebook(s)"
+    found = sorted((REPO / "notebooks").glob("0*.ipynb"))
+    if found:
+        return found, f"{len(found)} section notebook(s) notebooks/0*.ipynb"
+    return [PROBE], (
+        "no section notebooks (notebooks/0*.ipynb) yet: running the probe "
+        "tests/browser/fixtures/probe.ipynb instead"
+    )
+
+
+NOTEBOOKS, SOURCE = discover()
+
+
+# --- JavaScript run in the page (window.jupyterapp: --LabApp.expose_app_in_browser) -------
+JS_STATE = """(path) => {
+  const app = window.jupyterapp;
+  if (!app || !app.shell) return {ready: false, why: 'no window.jupyterapp'};
+  const w = app.shell.currentWidget;
+  if (!w || !w.context || w.context.path !== path || !w.sessionContext)
+    return {ready: false, why: 'notebook not current'};
+  const kernel = w.sessionContext.session && w.sessionContext.session.kernel;
+  const prompts = [...w.node.querySelectorAll('.jp-InputPrompt')];
+  return {
+    ready: !!kernel,
+    why: kernel ? '' : 'no kernel',
+    status: kernel ? kernel.status : 'none',
+    pending: prompts.filter(p => p.textContent.includes('*')).length,
+  };
+}"""
+
+JS_CELLS = """() => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const cells = w.content.model.cells, out = [];
+  for (let i = 0; i < cells.length; i++) {
+    const c = cells.get(i);
+    if (c.type !== 'code') continue;
+    out.push({
+      index: i,
+      count: c.executionCount,
+      outputs: c.outputs.toJSON().map(o => ({
+        type: o.output_type, name: o.name || '', ename: o.ename || '', evalue: o.evalue || '',
+        text: o.output_type === 'stream' ? [].concat(o.text).join('').slice(0, 3000) : '',
+        mimes: o.data ? Object.keys(o.data) : [],
+      })),
+    });
+  }
+  return out;
+}"""
+
+JS_DOM_ERRORS = """() => {
+  const stderr = [...document.querySelectorAll(
+      '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')]
+    .map(e => e.innerText).filter(t => t.includes('Traceback'));
+  const widgetErrors = [...document.querySelectorAll('.jupyter-widgets-error-widget')]
+    .map(e => e.innerText.slice(0, 500));
+  const views = [...document.querySelectorAll(
+      '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.widget-view+json"]')];
+  const unrendered = views.filter(v => !v.querySelector('.jupyter-widgets, .lm-Widget')).length;
+  return {stderr, widgetErrors, views: views.length, unrendered};
+}"""
+
+# min/max/step/value of a slider, from its noUiSlider instance (aria values are rounded)
+JS_SLIDER = """(el) => {
+  const t = el.querySelector('.noUi-target');
+  const s = t && t.noUiSlider;
+  if (!s) return null;
+  const v = [].concat(s.get()).map(Number);
+  return {min: s.options.range.min, max: s.options.range.max, step: s.options.step || 0,
+          value: v[0], values: v, handles: v.length};
+}"""
+
+
+# (explorer's full width, width of the cell output area that shows it)
+JS_WIDTH = """(el) => {
+  const area = el.closest('.jp-OutputArea-output') || el.parentElement;
+  return [el.scrollWidth, area.clientWidth];
+}"""
+
+# keydown -> ipympl draws a new frame into the figure's canvas (timed inside the page, by
+# wrapping that canvas context's drawImage: no readback, no screenshot overhead)
+JS_WATCH = """(c) => {
+  const g = c.getContext('2d');
+  const st = {key: null, drawn: null};
+  window.__flightdynWatch = st;
+  document.addEventListener('keydown', e => { st.key = e.timeStamp; }, {once: true, capture: true});
+  if (!g.__flightdynDrawImage) g.__flightdynDrawImage = g.drawImage;
+  g.drawImage = function (...args) {
+    const w = window.__flightdynWatch;
+    if (w && w.key !== null && w.drawn === null) w.drawn = performance.now();
+    return g.__flightdynDrawImage.apply(this, args);
+  };
+}"""
+JS_WATCH_RESULT = """() => {
+  const st = window.__flightdynWatch;
+  return st && st.key !== null && st.drawn !== null ? st.drawn - st.key : false;
+}"""
+
+
+IPYMPL_HINT = (
+    "hint: ipympl 0.10 Canvas.send_binary sends raw RGBA instead of PNG while "
+    "canvas.syncing_data_url is True (until the kernel has handled the front end's "
+    "'initialized' message, i.e. never inside the cell that builds the figure): a "
+    "canvas.draw() or blit() there leaves the browser with a broken image and a 4x2 px "
+    "canvas. Do the first draw with canvas.draw_idle() while canvas.syncing_data_url."
+)
+
+
+def _slug(path: Path) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "-", path.stem)
+
+
+def _lab_path(notebook: Path, lab_root: Path) -> str:
+    """Path of ``notebook`` inside the Lab root (a temporary copy of notebooks/)."""
+    nb_dir = REPO / "notebooks"
+    if notebook.resolve().is_relative_to(nb_dir.resolve()):
+        return notebook.resolve().relative_to(nb_dir.resolve()).as_posix()
+    extra = lab_root / "_browser_test"
+    extra.mkdir(exist_ok=True)
+    shutil.copy(notebook, extra / notebook.name)
+    return f"_browser_test/{notebook.name}"
+
+
+def _parse_numbers(text: str) -> list[float]:
+    """The numbers in a readout ("0.20", "\u22120.064 \u2013 0.690": d3 writes U+2212 minus)."""
+    nums = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+    return [float(x) for x in re.findall(nums, text.replace("\u2212", "-"))]
+
+
+class Page:
+    """One notebook opened in Lab: waits, checks and screenshots."""
+
+    def __init__(self, page, lab_path: str):
+        self.page = page
+        self.path = lab_path
+
+    def state(self) -> dict:
+        return self.page.evaluate(JS_STATE, self.path)
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        """Lab loaded, the notebook current, its kernel started and idle."""
+        self.page.wait_for_function(
+            f"(p) => {{ const s = ({JS_STATE})(p); return s.ready && s.status === 'idle'; }}",
+            arg=self.path,
+            timeout=timeout * 1000,
+            polling=100,
+        )
+
+    def wait_idle(self, timeout: float = 60.0, quiet: int = 3) -> None:
+        """Kernel idle and no cell pending ('[*]'), ``quiet`` polls in a row, 50 ms apart."""
+        deadline, calm = time.monotonic() + timeout, 0
+        while calm < quiet:
+            s = self.state()
+            if s.get("status") in ("dead", "unknown"):
+                raise AssertionError(f"kernel {s['status']} while running {self.path}")
+            calm = calm + 1 if s.get("status") == "idle" and not s.get("pending") else 0
+            if time.monotonic() > deadline:
+                raise AssertionError(f"kernel not idle after {timeout:.0f} s: {s}")
+            time.sleep(0.05)
+
+    def run_all(self) -> None:
+        self.page.get_by_role("menuitem", name="Run", exact=True).click()
+        self.page.get_by_role("menuitem", name="Run All Cells", exact=True).click()
+
+    def errors(self) -> tuple[list[str], list[str]]:
+        """(problems, remarks): error outputs, unexecuted cells, widgets not rendered."""
+        problems, remarks = [], []
+        for cell in self.page.evaluate(JS_CELLS):
+            where = f"cell {cell['index']}"
+            if cell["count"] is None:
+                problems.append(f"{where} was not executed by Run All")
+            for o in cell["outputs"]:
+                if o["type"] == "error":
+                    problems.append(f"{where}: {o['ename']}: {o['evalue']}")
+                elif o["type"] == "stream" and o["name"] == "stderr":
+                    if "Traceback" in o["text"]:
+                        problems.append(f"{where} stderr has a traceback:\n{o['text']}")
+                    else:
+                        remarks.append(f"{where} stderr: {o['text'].strip()[:300]}")
+        dom = self.page.evaluate(JS_DOM_ERRORS)
+        problems += [f"traceback shown in an output:\n{t[:2000]}" for t in dom["stderr"]]
+        problems += [f"widget failed to render: {t}" for t in dom["widgetErrors"]]
+        return problems, remarks
+
+    def wait_widgets_rendered(self, timeout: float = 30.0) -> dict:
+        deadline = time.monotonic() + timeout
+        while True:
+            dom = self.page.evaluate(JS_DOM_ERRORS)
+            if not dom["unrendered"] or time.monotonic() > deadline:
+                return dom
+            time.sleep(0.1)
+
+
+class Explorer:
+    """One ``.flightdyn-explorer`` box; every locator is scoped to it."""
+
+    def __init__(self, page, box, index: int):
+        self.page = page
+        self.box = box
+        self.index = index  # 1-based
+
+    def controls(self) -> list[tuple[str, object]]:
+        """(name, slider view) for each slider in the box, in DOM order."""
+        out = []
+        sliders = self.box.locator(".widget-slider")
+        for i in range(sliders.count()):
+            slider = sliders.nth(i)
+            names = re.findall(r"flightdyn-control-(\S+)", slider.get_attribute("class") or "")
+            out.append((names[0] if names else f"slider{i + 1}", slider))
+        return out
+
+    def dropdowns(self) -> list[tuple[str, object]]:
+        """(name, <select>) for each Dropdown in the box."""
+        out = []
+        views = self.box.locator(".widget-dropdown")
+        for i in range(views.count()):
+            view = views.nth(i)
+            names = re.findall(r"flightdyn-control-(\S+)", view.get_attribute("class") or "")
+            out.append((names[0] if names else f"dropdown{i + 1}", view.locator("select")))
+        return out
+
+    def figures(self):
+        figs = self.box.locator(".jupyter-matplotlib-canvas-container")
+        if figs.count():
+            return figs
+        return self.box.locator(".jupyter-widgets-output-area, .widget-html-content")
+
+    def canvas(self):
+        """The first figure's drawing canvas (ipympl draws the PNG frames into it)."""
+        return self.box.locator(".jupyter-matplotlib-canvas-div canvas").first
+
+    def clips(self) -> list[dict]:
+        """Page-coordinate clips of the explorer's figures, scrolled into view."""
+        figs = self.figures()
+        out = []
+        for i in range(figs.count()):
+            fig = figs.nth(i)
+            fig.scroll_into_view_if_needed()
+            bb = fig.bounding_box()
+            if bb and bb["width"] >= 1 and bb["height"] >= 1:
+                out.append(bb)
+        return out
+
+    def shots(self, clips: list[dict]) -> tuple[bytes, ...]:
+        return tuple(self.page.screenshot(clip=c) for c in clips)
+
+    def wait_stable(self, clips, timeout: float = 5.0) -> tuple[bytes, ...]:
+        """Screenshots of the figures once two in a row are identical."""
+        deadline, last = time.monotonic() + timeout, self.shots(clips)
+        while time.monotonic() < deadline:
+            time.sleep(0.05)
+            now = self.shots(clips)
+            if now == last:
+                return now
+            last = now
+        return last
+
+    def wait_changed(
+        self, clips, before, t0: float, timeout: float = PIXEL_TIMEOUT_S
+    ) -> tuple[float | None, tuple]:
+        """Poll screenshots until they differ from ``before``: (ms since t0, shots)."""
+        deadline = t0 + timeout
+        while True:
+            now = self.shots(clips)
+            t = time.perf_counter()
+            if now != before:
+                return (t - t0) * 1000.0, now
+            if t > deadline:
+                return None, now
+            time.sleep(0.01)  # leave the 2 cores to the kernel and the renderer a moment
+
+
+def _changed_pixels(a: bytes, b: bytes) -> int:
+    from PIL import Image, ImageChops
+
+    ia, ib = (Image.open(io.BytesIO(x)).convert("RGB") for x in (a, b))
+    if ia.size != ib.size:
+        return ia.size[0] * ia.size[1]
+    diff = ImageChops.difference(ia, ib).convert("L").point(lambda v: 255 if v else 0)
+    return diff.histogram()[255]
+
+
+def _save_doc_screenshot(png: bytes, path: Path) -> None:
+    from PIL import Image
+
+    img = Image.open(io.BytesIO(png)).convert("RGB")
+    if img.width > DOC_SCREENSHOT_WIDTH:
+        h = round(img.height * DOC_SCREENSHOT_WIDTH / img.width)
+        img = img.resize((DOC_SCREENSHOT_WIDTH, h), Image.Resampling.LANCZOS)
+    img = img.quantize(colors=128, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    img.save(path, optimize=True)
+
+
+def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) -> list[str]:
+    """Move every slider of one explorer; return the problems found."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout  # only when it runs
+
+    page, problems = nb.page, []
+    controls = ex.controls()
+    label = f"{stem} explorer {ex.index}"
+    entry = {"notebook": stem, "index": ex.index, "controls": [n for n, _ in controls]}
+    report.explorers.append(entry)
+    if not controls:
+        return [f"{label}: no slider (.widget-slider) inside the explorer box"]
+    # ipympl sizes its canvas after a kernel round trip, once the view is on screen
+    ex.box.scroll_into_view_if_needed()
+    deadline = time.monotonic() + FIGURE_TIMEOUT_S
+    while True:
+        clips = ex.clips()
+        small = [c for c in clips if c["width"] < 50 or c["height"] < 50]
+        if (clips and not small) or time.monotonic() > deadline:
+            break
+        time.sleep(0.1)
+    entry["figure_wait_s"] = round(time.monotonic() - deadline + FIGURE_TIMEOUT_S, 2)
+    if not clips:
+        return [f"{label}: no figure (.jupyter-matplotlib-canvas-container) inside the box"]
+    if small:
+        sizes = ", ".join(f"{c['width']:.0f}x{c['height']:.0f}" for c in small)
+        ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-not-drawn.png")
+        return [f"{label}: figure not drawn after {FIGURE_TIMEOUT_S:.0f} s (canvas {sizes} px)"]
+
+    ex.box.scroll_into_view_if_needed()
+    width, room = ex.box.evaluate(JS_WIDTH)
+    if width > room + 1:
+        report.notes.append(
+            f"{label} is {width:.0f} px wide, the notebook shows {room:.0f} px "
+            f"(viewport {page.viewport_size['width']} px): it scrolls sideways"
+        )
+    ex.wait_stable(ex.clips())
+    before_png = ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-before.png")
+    if UPDATE_SCREENSHOTS and entry["notebook"] != _slug(PROBE):
+        _save_doc_screenshot(before_png, SCREENSHOTS / f"{stem}-explorer{ex.index}.png")
+
+    def key_move(name, slider, watch: bool = False, presses: int = 1) -> float | None:
+        """ArrowRight (ArrowLeft at the top end) on the focused handle; ms to new pixels.
+
+        A latency move (``watch``) is one press that must change the figure within
+        PIXEL_TIMEOUT_S; the page then also times keydown -> first frame with changed
+        canvas pixels (no screenshot overhead). A plain move may take up to ``presses``
+        presses (one step of a wide slider can be less than a pixel).
+        """
+        readout = slider.locator(".widget-readout")
+        handle = slider.locator(".noUi-handle").first
+        text0 = readout.inner_text()
+        for k in range(1, presses + 1):
+            used = k
+            info = slider.evaluate(JS_SLIDER)
+            handle.focus()  # focusing may scroll: clips are taken afterwards
+            top = info and info["value"] >= info["max"] - 1e-12
+            key = "ArrowLeft" if top else "ArrowRight"
+            clips = ex.clips()
+            before = ex.wait_stable(clips)
+            if watch:
+                ex.canvas().evaluate(JS_WATCH)
+            t0 = time.perf_counter()
+            page.keyboard.press(key)
+            timeout = PIXEL_TIMEOUT_S if presses == 1 else PIXEL_TIMEOUT_S / 2
+            ms, after = ex.wait_changed(clips, before, t0, timeout)
+            if ms is not None:
+                break
+        text1 = readout.inner_text()
+        if text1 == text0:
+            problems.append(f"{label}: {key} on '{name}' did not change the readout ({text0})")
+        if ms is None:
+            problems.append(
+                f"{label}: {presses} x {key} on '{name}' did not change the figure "
+                f"(readout {text0} -> {text1})"
+            )
+            return None
+        if used > 1:
+            report.notes.append(f"{label}: '{name}' needed {used} key presses to change pixels")
+        n = sum(_changed_pixels(a, b) for a, b in zip(before, after))
+        if n == 0:
+            problems.append(f"{label}: '{name}' screenshots differ but no pixel did")
+        if watch:
+            try:
+                got = page.wait_for_function(JS_WATCH_RESULT, timeout=2000, polling=20)
+                inpage.append(got.json_value())
+            except PlaywrightTimeout:
+                report.notes.append(f"{label}: no canvas drawImage seen after a key press")
+        nb.wait_idle(timeout=30, quiet=2)
+        return ms
+
+    def type_value(name, slider) -> None:
+        """Type a new value into the readout: Enter must change readout and figure.
+
+        One-handle sliders get a number; range sliders "lo:hi" (what ipywidgets parses).
+        """
+        info = slider.evaluate(JS_SLIDER)
+        readout = slider.locator(".widget-readout")
+        if info is None or info["handles"] > 2:
+            report.notes.append(f"{label}: '{name}' is not a 1- or 2-handle slider; not typed")
+            return
+        if readout.get_attribute("contenteditable") != "true":
+            report.notes.append(f"{label}: '{name}' readout is not editable; not typed into")
+            return
+        lo, hi, step = info["min"], info["max"], info["step"]
+        # a FloatLogSlider's noUiSlider works on the exponent: readout shows 10**value
+        shown0 = _parse_numbers(readout.inner_text())
+        v = info["value"]
+        info["log"] = (
+            bool(shown0)
+            and abs(shown0[0] - v) > 2 * max(step, 1e-9)
+            and abs(shown0[0] - 10**v) <= 0.01 * abs(10**v)
+        )
+        decimals = max(0, -int(f"{step:e}".split("e")[1])) if step else 3
+
+        def snap(x):
+            return min(hi, max(lo, lo + round((x - lo) / step) * step)) if step else x
+
+        if info["handles"] == 1:
+            v = info["value"]
+            target = [snap(lo + (hi - lo) * (0.25 if v > lo + 0.5 * (hi - lo) else 0.75))]
+        else:  # move the lower end a quarter of the way to the upper end
+            v0, v1 = info["values"]
+            target = [snap(v0 + 0.25 * (v1 - v0)), v1]
+            if target[0] == v0:
+                target = [v0, snap(v1 + 0.25 * (hi - v1))]
+        values = [10**x for x in target] if info["log"] else target
+        places = decimals + (3 if info["log"] else 0)
+        typed = ":".join(f"{x:.{places}f}" for x in values)
+        text0 = readout.inner_text()
+        readout.click()
+        page.keyboard.press("ControlOrMeta+A")
+        page.keyboard.type(typed)
+        clips = ex.clips()
+        before = ex.wait_stable(clips)
+        t0 = time.perf_counter()
+        page.keyboard.press("Enter")
+        ms, after = ex.wait_changed(clips, before, t0)
+        text1 = readout.inner_text()
+        shown = _parse_numbers(text1)
+        tol = [max(step, 1e-9) * (x if info["log"] else 1) for x in values]
+        if text1 == text0:
+            problems.append(f"{label}: typing {typed} into '{name}' left the readout at {text0}")
+        elif len(shown) != len(values) or any(
+            abs(a - b) > t for a, b, t in zip(shown, values, tol)
+        ):
+            problems.append(f"{label}: typed {typed} into '{name}', readout shows {text1}")
+        if ms is None:
+            problems.append(f"{label}: typing {typed} into '{name}' did not change the figure")
+        nb.wait_idle(timeout=30, quiet=2)
+        entry.setdefault("typed_ms", {})[name] = None if ms is None else round(ms, 1)
+
+    def pick_other(name, select) -> None:
+        """Choose the next option of a Dropdown: the figure (or at least the box) must change."""
+        options = select.locator("option")
+        values = [options.nth(i).get_attribute("value") for i in range(options.count())]
+        current = select.input_value()
+        if len(values) < 2:
+            return
+        new = values[(values.index(current) + 1) % len(values)] if current in values else values[0]
+        select.scroll_into_view_if_needed()
+        clips = ex.clips()
+        before = ex.wait_stable(clips)
+        box_before = ex.box.screenshot()
+        t0 = time.perf_counter()
+        select.select_option(new)
+        ms, _ = ex.wait_changed(clips, before, t0)
+        nb.wait_idle(timeout=30, quiet=2)
+        if ms is None:
+            ex.wait_stable(ex.clips())
+            if ex.box.screenshot() == box_before:
+                problems.append(f"{label}: choosing {new!r} in '{name}' changed nothing")
+            else:
+                report.notes.append(f"{label}: '{name}' = {new!r} changed the box, not the figure")
+        entry.setdefault("dropdown_ms", {})[name] = None if ms is None else round(ms, 1)
+
+    # latency on the first one-handle slider (range sliders often update on release only)
+    phase = {"start": time.monotonic()}
+    samples, inpage = [], []
+    single = [c for c in controls if (c[1].evaluate(JS_SLIDER) or {}).get("handles") == 1]
+    lat_name, lat_slider = (single or controls)[0]
+    entry["latency_control"] = lat_name
+    for _ in range(LATENCY_MOVES):
+        ms = key_move(lat_name, lat_slider, watch=True)
+        if ms is None:
+            break
+        samples.append(ms)
+    phase["latency"] = time.monotonic()
+    for name, slider in controls:
+        if name != lat_name:
+            key_move(name, slider, presses=5)
+    phase["keys"] = time.monotonic()
+    for name, slider in controls:
+        type_value(name, slider)
+    phase["typing"] = time.monotonic()
+    for name, select in ex.dropdowns():
+        pick_other(name, select)
+    phase["dropdowns"] = time.monotonic()
+    t_prev = phase.pop("start")
+    for k, v in phase.items():
+        entry.setdefault("phase_s", {})[k] = round(v - t_prev, 2)
+        t_prev = v
+
+    entry["samples_ms"] = [round(s, 1) for s in samples]
+    entry["latency_ms"] = round(statistics.median(samples), 1) if samples else None
+    entry["inpage_ms"] = [round(s, 1) for s in inpage]
+    entry["inpage_median_ms"] = round(statistics.median(inpage), 1) if inpage else None
+    if entry["latency_ms"] is not None and entry["latency_ms"] > LATENCY_FAIL_MS:
+        problems.append(
+            f"{label}: keypress -> pixels {entry['latency_ms']:.0f} ms > {LATENCY_FAIL_MS:.0f} ms"
+        )
+    ex.box.scroll_into_view_if_needed()
+    ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-after.png")
+    return problems
+
+
+@pytest.mark.browser
+@pytest.mark.parametrize(
+    "notebook", NOTEBOOKS or [None], ids=[p.stem for p in NOTEBOOKS] or ["no-notebook"]
+)
+def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_report):
+    report = browser_report
+    if notebook is None:
+        pytest.fail(f"no notebook to run: {SOURCE}")
+    if SOURCE not in report.notes:
+        report.notes.insert(0, SOURCE)
+    if report.elapsed() > BUDGET_S:
+        pytest.fail(f"browser test budget of {BUDGET_S:.0f} s used up before {notebook.name}")
+    stem = _slug(notebook)
+    out_dir = ARTIFACTS
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for old in out_dir.glob(f"{stem}-*"):
+        old.unlink()
+    if UPDATE_SCREENSHOTS and notebook != PROBE:
+        for old in SCREENSHOTS.glob(f"{stem}-explorer*.png"):
+            old.unlink()
+
+    lab_path = _lab_path(notebook, lab_root)
+    page = browser_context.new_page()
+    page_errors, console = [], []
+    page.on("pageerror", lambda e: page_errors.append(str(e)))
+    page.on("console", lambda m: console.append(f"{m.type}: {m.text}"))
+    problems: list[str] = []
+    t = {"start": time.monotonic()}
+    try:
+        nb = Page(page, lab_path)
+        page.goto(lab.url(lab_path))
+        nb.wait_ready()
+        # the file browser would take 270 px: students close it to work with an explorer
+        page.evaluate("() => window.jupyterapp.shell.collapseLeft()")
+        t["loaded"] = time.monotonic()
+        nb.run_all()
+        nb.wait_idle(timeout=90)
+        t["ran"] = time.monotonic()
+        dom = nb.wait_widgets_rendered()
+        found, remarks = nb.errors()
+        problems += found
+        report.notes += [f"{stem}: {r}" for r in remarks]
+        if dom["unrendered"]:
+            problems.append(f"{dom['unrendered']} of {dom['views']} widget outputs not rendered")
+
+        boxes = page.locator(".flightdyn-explorer")
+        n = boxes.count()
+        if n == 0 and dom["views"]:
+            problems.append(f"{dom['views']} widget outputs but no .flightdyn-explorer box")
+        elif n == 0:
+            report.notes.append(f"{stem}: no explorer in this notebook")
+        page.screenshot(path=out_dir / f"{stem}-page.png")
+        for i in range(n):
+            if report.elapsed() > BUDGET_S:
+                problems.append(f"budget of {BUDGET_S:.0f} s used up at explorer {i + 1}")
+                break
+            problems += _drive_explorer(
+                nb, Explorer(page, boxes.nth(i), i + 1), stem, out_dir, report
+            )
+        t["done"] = time.monotonic()
+        report.notes.append(
+            f"{stem}: Lab + kernel {t['loaded'] - t['start']:.1f} s, run all "
+            f"{t['ran'] - t['loaded']:.1f} s, {n} explorer(s) {t['done'] - t['ran']:.1f} s"
+        )
+        problems += [f"page error: {e}" for e in page_errors]
+        bad_console = [
+            c for c in console if c.startswith("error:") and "Failed to load resource" not in c
+        ]
+        problems += [f"console {c}" for c in bad_console]
+        if any("not drawn" in p for p in problems) and any("broken" in c for c in bad_console):
+            problems.append(IPYMPL_HINT)
+    except Exception:
+        page.screenshot(path=out_dir / f"{stem}-failure.png")
+        raise
+    finally:
+        (out_dir / f"{stem}-console.txt").write_text("\n".join(console) + "\n")
+        page.close()
+        try:
+            lab.shutdown_kernels()
+        except Exception as exc:  # noqa: BLE001 - teardown stops the server anyway
+            report.notes.append(f"{stem}: kernel shutdown failed: {exc}")
+    assert not problems, f"{notebook.name} in JupyterLab:\n  " + "\n  ".join(problems)
