@@ -348,6 +348,10 @@ class BlitManager:
             a.set_animated(False)
         self._background = None
 
+    def invalidate(self) -> None:
+        """Forget the cached background: the next :meth:`update` is a full draw."""
+        self._background = None
+
     def _view_state(self) -> np.ndarray:
         """Figure size, dpi, and every axes' limits, position and visibility."""
         fig = self.figure

@@ -39,6 +39,7 @@ import html
 import io
 import itertools
 import math
+import threading
 import time
 from collections import OrderedDict
 
@@ -121,10 +122,11 @@ def _make_figure(figsize, backend: str):
     from matplotlib.figure import Figure
 
     if backend == "ipympl":
-        from ipympl.backend_nbagg import Canvas, FigureManager
+        from ipympl.backend_nbagg import FigureManager
 
         fig = Figure(figsize=figsize, layout="none")
-        canvas = Canvas(fig)
+        canvas = _locked_canvas_class()(fig)
+        canvas.draw_lock = threading.RLock()
         FigureManager(canvas, next(_figure_numbers))
         canvas.header_visible = False
         canvas.footer_visible = False
@@ -136,6 +138,39 @@ def _make_figure(figsize, backend: str):
     view = W.Image(format="png")
     view.layout.max_width = "100%"
     return fig, view
+
+
+_LOCKED_CANVAS = None
+
+
+def _locked_canvas_class():
+    """An ipympl Canvas whose draws, blits and frames hold ``canvas.draw_lock``.
+
+    JupyterLab >= 4.4 sends widget messages on a kernel subshell (a thread of its own),
+    while the canvas's own messages (the draws the front end asks for) arrive on the
+    main shell. Unserialised, one thread cleared the Agg buffer while the other was
+    encoding a frame from it: JupyterLab showed a blank or half-drawn figure after a
+    slider or dropdown change. Explorer updates hold the same lock.
+    """
+    global _LOCKED_CANVAS
+    if _LOCKED_CANVAS is None:
+        from ipympl.backend_nbagg import Canvas
+
+        class LockedCanvas(Canvas):
+            def draw(self):
+                with self.draw_lock:
+                    super().draw()
+
+            def blit(self, bbox=None):
+                with self.draw_lock:
+                    super().blit(bbox)
+
+            def get_diff_image(self):
+                with self.draw_lock:
+                    return super().get_diff_image()
+
+        _LOCKED_CANVAS = LockedCanvas
+    return _LOCKED_CANVAS
 
 
 def _png_of_buffer(canvas) -> bytes:
@@ -191,6 +226,23 @@ def _in_range(value, lo: float, hi: float, name: str, what: str = "") -> float:
         extra = f" ({what})" if what else ""
         raise InputError(f"{name}: {v!r} is outside the slider range [{lo:g}, {hi:g}]{extra}")
     return min(max(v, lo), hi)
+
+
+def _slider_value(slider) -> float:
+    """A slider's value without the float noise of the front end's step arithmetic.
+
+    A browser slider sends back 0.9999999999999999 for 1.0 (noUiSlider works in
+    percent of the range); a value within 1e-9 steps of the step grid is put on it, so
+    that zeta = 1 stays critically damped. Other values (a condition's own static
+    margin, set from the kernel) are kept as they are.
+    """
+    v = float(slider.value)
+    step = float(getattr(slider, "step", 0) or 0)
+    if step > 0:
+        k = (v - float(slider.min)) / step
+        if abs(k - round(k)) < 1e-9:
+            v = round(float(slider.min) + round(k) * step, 12)
+    return v
 
 
 def _nearest(value: float, options) -> float:
@@ -288,6 +340,8 @@ class Explorer:
         self.backend = _resolve_backend(backend)
         self.controls: dict = {}
         self.figure, self._view = _make_figure(figsize, self.backend)
+        # the canvas's own lock (ipympl: its draws may come from another thread)
+        self._lock = getattr(self.figure.canvas, "draw_lock", None) or threading.RLock()
         self._plots: list = []
         self._blit = None
         self._suspend = False
@@ -345,35 +399,47 @@ class Explorer:
 
     def update(self, full: bool = False) -> None:
         """Recompute for the current control values and redraw the same artists."""
-        t0 = time.perf_counter()
-        try:
-            state = self.compute()
-        except InputError as exc:  # shown, not raised: an observer cannot raise usefully
-            self.last_error = str(exc)
-            self.status.value = (f"<span style='color:#b00020'>{html.escape(str(exc))}"
-                                 "</span>")
-            return
-        self.last_error = None
-        t1 = time.perf_counter()
-        self.state = state
-        self._apply(state)
-        self.mode_table.value = state.get("mode_table_html", "")
-        self.status.value = state.get("status_html", "")
-        t2 = time.perf_counter()
-        self.redraw(full)
-        t3 = time.perf_counter()
-        self.timings = {"compute": t1 - t0, "apply": t2 - t1, "draw": t3 - t2}
-        self.updates += 1
+        with self._lock:  # one update at a time, never during a draw of the canvas
+            t0 = time.perf_counter()
+            try:
+                state = self.compute()
+            except InputError as exc:  # shown, not raised: an observer cannot raise usefully
+                self.last_error = str(exc)
+                self.status.value = (f"<span style='color:#b00020'>{html.escape(str(exc))}"
+                                     "</span>")
+                return
+            self.last_error = None
+            t1 = time.perf_counter()
+            self.state = state
+            self._apply(state)
+            self.mode_table.value = state.get("mode_table_html", "")
+            self.status.value = state.get("status_html", "")
+            t2 = time.perf_counter()
+            self.redraw(full)
+            t3 = time.perf_counter()
+            self.timings = {"compute": t1 - t0, "apply": t2 - t1, "draw": t3 - t2}
+            self.updates += 1
 
     def redraw(self, full: bool = False) -> str:
-        """Blit the changed artists (full draw if limits/static artists changed)."""
+        """Blit the changed artists (full draw if limits/static artists changed).
+
+        Returns 'blit', 'full', or 'deferred': an ipympl canvas that no front end has
+        shown yet is not drawn (the artists hold the data; the front end asks for a
+        full draw when it connects). Drawing it earlier would set the canvas's initial
+        image (``_data_url``) to bare base64, which ipympl 0.10's front end cannot load.
+        """
         full = full or any(p.stale_static for p in self._plots)
         for p in self._plots:
             p.stale_static = False
-        how = self._blit.update(full)
-        if self.backend == "image":
-            self._view.value = _png_of_buffer(self.figure.canvas)
-        return how
+        with self._lock:
+            if self.backend == "ipympl" and getattr(self.figure.canvas, "syncing_data_url",
+                                                    False):
+                self._blit.invalidate()
+                return "deferred"
+            how = self._blit.update(full)
+            if self.backend == "image":
+                self._view.value = _png_of_buffer(self.figure.canvas)
+            return how
 
     # -- outputs
     @property
@@ -393,7 +459,12 @@ class Explorer:
             w.close()
         self.mode_table.close()
         self.status.close()
+        toolbar = getattr(self._view, "toolbar", None)  # ipympl's toolbar widget
+        if toolbar is not None and hasattr(toolbar, "close"):
+            toolbar.close()
         self._view.close()
+        for child in getattr(self.widget, "children", ()):
+            child.close()
         self.widget.close()
 
     def __repr__(self) -> str:
@@ -466,8 +537,8 @@ class SpringMassDamperExplorer(Explorer):
         self._plots = [self.response_plot, self.roots_plot]
 
     def compute(self) -> dict:
-        zeta = float(self.controls["zeta"].value)
-        wn = float(self.controls["wn"].value)
+        zeta = _slider_value(self.controls["zeta"])
+        wn = _slider_value(self.controls["wn"])
         pert = self.controls["perturbation"].value
         x0, xd0 = (1.0, 0.0) if pert == "displacement" else (0.0, 1.0)
         x, xd = response.spring_mass_damper_response(zeta, wn, self.t, x0, xd0)
@@ -649,7 +720,7 @@ class LongitudinalExplorer(_AircraftExplorer):
     def compute(self) -> dict:
         fc = self.fc
         cd = self._condition_data(fc)
-        sm = float(self.controls["static_margin"].value)
+        sm = _slider_value(self.controls["static_margin"])
         fcv = fc.with_static_margin(sm)  # C_m_alpha = -C_L_alpha SM (Fig. 5.7)
         plant = longitudinal(fcv).scaled()  # Eq. (5.59)
         ms = modes(plant)
@@ -870,8 +941,8 @@ class LateralExplorer(_AircraftExplorer):
 
     def compute(self) -> dict:
         fc = self.fc
-        a = float(self.controls["Cl_beta"].value)
-        b = float(self.controls["Cn_beta"].value)
+        a = _slider_value(self.controls["Cl_beta"])
+        b = _slider_value(self.controls["Cn_beta"])
         fcv = fc.replace(Cl_beta=a, Cn_beta=b)
         plant = lateral(fcv).scaled()  # Eq. (5.100)
         ms = modes(plant)
@@ -1099,7 +1170,7 @@ class RootLocusExplorer(_AircraftExplorer):
         if start == stop:
             stop = start + LOCUS_PARAMETERS[p][3]
         locus, crit = self._locus(fc, p, start, stop)
-        v = float(self.controls["value"].value)
+        v = _slider_value(self.controls["value"])
         fcv = fc.with_static_margin(v) if p == "static_margin" else fc.replace(**{p: v})
         plant = (longitudinal if axis == "longitudinal" else lateral)(fcv)
         ms = modes(plant)

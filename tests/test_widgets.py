@@ -5,6 +5,8 @@ that value, the figure must be the same object (updated, not rebuilt), and the t
 outputs (mode table, summary) must follow.
 """
 
+import threading
+
 import matplotlib
 import numpy as np
 import pytest
@@ -32,9 +34,14 @@ def _classes(w):
     return set(w._dom_classes)
 
 
-def test_backend_is_the_image_fallback_under_agg():
-    assert matplotlib.get_backend().lower() == "agg"
+def test_backend_detection(monkeypatch):
+    # tests run on Agg (or another non-ipympl backend): the Image fallback
     assert widgets.active_backend() == "image"
+    for name in ("module://ipympl.backend_nbagg", "widget", "ipympl"):
+        monkeypatch.setitem(matplotlib.rcParams, "backend", name)
+        assert widgets.active_backend() == "ipympl"
+    with pytest.raises(InputError, match="backend"):
+        widgets.spring_mass_damper_explorer(backend="tk")
 
 
 # -- spring-mass-damper ------------------------------------------------------------------
@@ -84,6 +91,12 @@ def test_smd_velocity_perturbation(smd):
     assert smd.response_plot.lines["xdot"].get_ydata()[0] == pytest.approx(1.0)
     assert "x(0) = 0, dx/dt(0) = 1" in smd.summary()
     smd.controls["perturbation"].value = "displacement"
+
+
+def test_smd_float_noise_from_the_front_end_is_removed(smd):
+    smd.controls["zeta"].value = 0.9999999999999999  # what a browser slider sends for 1.0
+    assert smd.state["zeta"] == 1.0 and smd.state["case"] == "critically damped"
+    smd.controls["zeta"].value = 0.3
 
 
 def test_smd_slider_is_clamped_to_physical_values(smd):
@@ -255,7 +268,20 @@ def test_lateral_unstable_spiral_and_dutch_roll(lat_ex):
     assert "unstable: dutch roll" in lat_ex.summary()
     crit = lat_ex.state["loci"]["Cl_beta"][1]
     assert any(c.mode == "dutch roll" and c.kind == "stability boundary" for c in crit)
-    lat_ex.controls["Cl_beta"].value = -0.221
+
+
+def test_lateral_condition_change(lat_ex, b747):
+    fig = lat_ex.figure
+    lat_ex.controls["condition"].value = "10"  # cruise, M = 0.9: an unstable spiral
+    fc10 = b747.condition(10)
+    assert lat_ex.controls["Cl_beta"].value == pytest.approx(fc10["Cl_beta"])
+    assert lat_ex.controls["Cn_beta"].value == pytest.approx(fc10["Cn_beta"])
+    _same_points(lat_ex.locus_plots["Cn_beta"].current.get_offsets(),
+                 np.linalg.eigvals(fd.lateral(fc10).A), atol=1e-10)
+    locus = lat_ex.state["loci"]["Cl_beta"][0]
+    assert locus.label == fc10.label
+    assert "unstable: spiral" in lat_ex.summary()
+    assert lat_ex.figure is fig
 
 
 # -- root locus ------------------------------------------------------------------------------
@@ -300,7 +326,12 @@ def test_root_locus_parameter_and_range(rl_ex, fc2):
     _same_points(rl_ex.locus_plot.current.get_offsets(),
                  np.linalg.eigvals(fd.lateral(fc2.replace(Cn_beta=0.3)).A), atol=1e-10)
     assert rl_ex.figure is fig
-    rl_ex.controls["parameter"].value = "static_margin"
+    rl_ex.controls["condition"].value = "7"
+    fc7 = rl_ex.fc
+    assert fc7.number == "7" and rl_ex.state["locus"].label == fc7.label
+    assert rl_ex.controls["value"].value == pytest.approx(fc7["Cn_beta"])
+    _same_points(rl_ex.locus_plot.current.get_offsets(), np.linalg.eigvals(fd.lateral(fc7).A),
+                 atol=1e-10)
 
 
 # -- arguments and the ipympl path ---------------------------------------------------------------
@@ -329,6 +360,18 @@ def test_ipympl_canvas_is_the_figure_widget():
     ex = widgets.spring_mass_damper_explorer(backend="ipympl")
     try:
         assert isinstance(ex.figure.canvas, Canvas)
+        # draws and explorer updates are serialised by the canvas's lock (JupyterLab
+        # may deliver slider messages and the canvas's draw requests on two threads)
+        canvas = ex.figure.canvas
+        assert ex._lock is canvas.draw_lock
+        canvas.syncing_data_url = False  # as if a front end had connected
+        with canvas.draw_lock:
+            worker = threading.Thread(target=canvas.draw)
+            worker.start()
+            worker.join(0.2)
+            assert worker.is_alive()  # waits for the lock
+        worker.join(10)
+        assert not worker.is_alive()
         assert ex.figure.canvas in ex.widget.children[-2].children
         assert not Gcf.figs  # not registered with pyplot: no double display, no leak
         ex.controls["zeta"].value = 0.5
