@@ -29,10 +29,15 @@ LATENCY_GOAL_MS = 100.0  # reported
 LATENCY_FAIL_MS = 1000.0  # fails the test
 
 
-def chromium_executable() -> str | None:
+def chromium_executable() -> tuple[str | None, str]:
+    """(path, where it was looked for): FLIGHTDYN_CHROMIUM, else /usr/bin/chromium, else PATH."""
+    override = os.environ.get("FLIGHTDYN_CHROMIUM")
+    if override:
+        ok = os.path.isfile(override) and os.access(override, os.X_OK)
+        return (override if ok else None), f"FLIGHTDYN_CHROMIUM={override}"
     if os.access("/usr/bin/chromium", os.X_OK):
-        return "/usr/bin/chromium"
-    return shutil.which("chromium")
+        return "/usr/bin/chromium", "/usr/bin/chromium"
+    return shutil.which("chromium"), "/usr/bin/chromium or chromium on PATH"
 
 
 class Report:

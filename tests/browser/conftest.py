@@ -54,9 +54,9 @@ def _skip(reason: str):
 
 @pytest.fixture(scope="session")
 def chromium_path() -> str:
-    path = chromium_executable()
+    path, where = chromium_executable()
     if path is None:
-        _skip("chromium not found (need /usr/bin/chromium: apt-get install chromium)")
+        _skip(f"chromium not found ({where}; apt-get install chromium)")
     try:
         import playwright.sync_api  # noqa: F401
     except ImportError:
@@ -160,6 +160,9 @@ def browser_context(chromium_path, lab, tmp_path_factory):
     from playwright.sync_api import sync_playwright
 
     user_data_dir = tmp_path_factory.mktemp("chromium-profile")
+    home = tmp_path_factory.mktemp("chromium-home")  # crashpad & co. write under HOME
+    env = {**os.environ, "HOME": str(home), "XDG_CONFIG_HOME": str(home / ".config")}
+    env["XDG_CACHE_HOME"] = str(home / ".cache")
 
     def kill_chromium():
         _kill_pids(_chromium_pids(user_data_dir))
@@ -173,6 +176,7 @@ def browser_context(chromium_path, lab, tmp_path_factory):
             executable_path=chromium_path,
             headless=True,
             args=CHROMIUM_ARGS,
+            env=env,
             viewport={"width": 1280, "height": 1000},
             device_scale_factor=1,
         )

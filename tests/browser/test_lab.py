@@ -5,13 +5,17 @@ For each section notebook (``notebooks/0*.ipynb``; the probe notebook in
 variable ``FLIGHTDYN_BROWSER_NOTEBOOKS``, comma-separated, relative to the repo):
 
 1. open it in JupyterLab, Run -> Run All Cells, wait for the kernel to be idle;
-2. no error output, no widget that failed to render, no page error;
-3. for every explorer (``.flightdyn-explorer``), for every slider in it
-   (``flightdyn-control-<name>``): ArrowRight on the focused handle, then a value typed
-   into the readout; each must change the readout and the figure's pixels;
-4. keypress -> changed pixels, median of 5 moves per explorer, is reported (goal 100 ms,
+2. no error output, no unexecuted cell, no widget that failed to render, no page error,
+   no console error;
+3. no control changed in the kernel by the front end after Run All (beyond float noise):
+   what the browser shows must be what the notebook left;
+4. for every explorer (``.flightdyn-explorer``): its figure is drawn; every slider
+   (``flightdyn-control-<name>``) moves with ArrowRight on its focused handle and takes a
+   value typed into its readout; every dropdown takes its next option; each must change
+   the readout and the figure's pixels;
+5. keypress -> changed pixels, median of 5 moves per explorer, is reported (goal 100 ms,
    failure above 1000 ms);
-5. screenshots before/after go to ``test-artifacts/browser/``; with
+6. screenshots before/after go to ``test-artifacts/browser/``; with
    ``FLIGHTDYN_UPDATE_SCREENSHOTS=1`` one small PNG per explorer is rewritten in
    ``docs/screenshots/``.
 
@@ -20,8 +24,10 @@ Run: ``.venv/bin/python -m pytest -q -rs -s tests/browser`` (see docs/browser-te
 
 from __future__ import annotations
 
+import ast
 import glob
 import io
+import json
 import os
 import re
 import shutil
@@ -43,6 +49,8 @@ LATENCY_MOVES = 5
 FIGURE_TIMEOUT_S = 10.0  # a figure not drawn (canvas >= 50 x 50 px) by then fails
 PIXEL_TIMEOUT_S = 5.0  # a move whose figure has not changed by then fails
 UPDATE_SCREENSHOTS = os.environ.get("FLIGHTDYN_UPDATE_SCREENSHOTS", "") not in ("", "0")
+# a control whose kernel value the front end changes after Run All fails the test unless 0
+STRICT_STATE = os.environ.get("FLIGHTDYN_BROWSER_STRICT_STATE", "1") != "0"
 DOC_SCREENSHOT_WIDTH = 720  # [px] committed screenshots are scaled down to this width
 
 
@@ -126,10 +134,20 @@ JS_SLIDER = """(el) => {
 }"""
 
 
-# (explorer's full width, width of the cell output area that shows it)
-JS_WIDTH = """(el) => {
-  const area = el.closest('.jp-OutputArea-output') || el.parentElement;
-  return [el.scrollWidth, area.clientWidth];
+# the box's full size and the notebook's visible area (its scroller)
+JS_BOX_NEED = """(el) => {
+  const r = el.getBoundingClientRect();
+  let right = r.right, bottom = r.bottom;
+  for (const e of el.querySelectorAll('*')) {
+    const b = e.getBoundingClientRect();
+    if (!b.width || !b.height) continue;
+    right = Math.max(right, b.right);
+    bottom = Math.max(bottom, b.bottom);
+  }
+  const sc = el.closest('.jp-WindowedPanel-outer') || el.closest('.jp-Notebook') || document.body;
+  const v = sc.getBoundingClientRect();
+  return {x: r.left, y: r.top, w: right - r.left, h: bottom - r.top, vw: v.right - r.left,
+          vh: v.height};
 }"""
 
 # keydown -> ipympl draws a new frame into the figure's canvas (timed inside the page, by
@@ -159,6 +177,36 @@ IPYMPL_HINT = (
     "canvas.draw() or blit() there leaves the browser with a broken image and a 4x2 px "
     "canvas. Do the first draw with canvas.draw_idle() while canvas.syncing_data_url."
 )
+
+
+# Values of every flightdyn control in the kernel, as JSON (a silent user_expression: no
+# output, no execution count, nothing added to the user's namespace).
+KERNEL_CONTROLS = (
+    "__import__('json').dumps({k: [c[18:], repr(w.value)] for k, w in "
+    "list(__import__('ipywidgets').widgets.widget._instances.items()) "
+    "for c in getattr(w, '_dom_classes', ()) "
+    "if c.startswith('flightdyn-control-') and hasattr(w, 'value')})"
+)
+JS_KERNEL_EXPR = """async (expr) => {
+  const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+  const f = k.requestExecute({code: '', silent: true, store_history: false,
+                              user_expressions: {out: expr}});
+  const reply = await f.done;
+  const r = reply.content.user_expressions.out;
+  return r.status === 'ok' ? r.data['text/plain'] : 'ERROR ' + r.ename + ': ' + r.evalue;
+}"""
+
+
+def _float_noise(a: str, b: str) -> bool:
+    """Do two reprs of control values differ by float rounding only (1e-9 relative)?"""
+    try:
+        x, y = ast.literal_eval(a), ast.literal_eval(b)
+    except (ValueError, SyntaxError):
+        return False
+    xs, ys = (list(v) if isinstance(v, (tuple, list)) else [v] for v in (x, y))
+    if len(xs) != len(ys) or not all(isinstance(v, (int, float)) for v in xs + ys):
+        return False
+    return all(abs(p - q) <= 1e-9 * max(1.0, abs(p), abs(q)) for p, q in zip(xs, ys))
 
 
 def _slug(path: Path) -> str:
@@ -216,6 +264,25 @@ class Page:
     def run_all(self) -> None:
         self.page.get_by_role("menuitem", name="Run", exact=True).click()
         self.page.get_by_role("menuitem", name="Run All Cells", exact=True).click()
+
+    def kernel_controls(self, wait: bool = True):
+        """{model id: [control name, repr(value)]} from the kernel (see KERNEL_CONTROLS).
+
+        With ``wait=False`` the request is only queued (behind the cells Run All queued) and
+        a callable returning the answer is returned.
+        """
+        handle = self.page.evaluate_handle(
+            "(expr) => { const p = (" + JS_KERNEL_EXPR + ")(expr); return {p}; }",
+            KERNEL_CONTROLS,
+        )
+
+        def result():
+            text = self.page.evaluate("(h) => h.p", handle)
+            if text.startswith("ERROR"):
+                raise AssertionError(f"asking the kernel for the controls: {text}")
+            return json.loads(ast.literal_eval(text))
+
+        return result() if wait else result
 
     def errors(self) -> tuple[list[str], list[str]]:
         """(problems, remarks): error outputs, unexecuted cells, widgets not rendered."""
@@ -279,6 +346,28 @@ class Explorer:
         if figs.count():
             return figs
         return self.box.locator(".jupyter-widgets-output-area, .widget-html-content")
+
+    def whole(self, path: Path) -> bytes:
+        """Screenshot of the whole box, growing the viewport for a moment if it is taller or
+        wider than the notebook's visible area (an element screenshot is clipped to it)."""
+        need = self.box.evaluate(JS_BOX_NEED)
+        vp = self.page.viewport_size
+        grow_w = max(0, int(need["w"] - need["vw"]) + 40)
+        grow_h = max(0, int(need["h"] - need["vh"]) + 40)
+        if grow_w or grow_h:
+            self.page.set_viewport_size(
+                {"width": vp["width"] + grow_w, "height": vp["height"] + grow_h}
+            )
+            self.page.wait_for_timeout(300)  # Lab relayouts
+        try:
+            self.box.scroll_into_view_if_needed()
+            r = self.box.evaluate(JS_BOX_NEED)
+            clip = {"x": r["x"], "y": r["y"], "width": r["w"], "height": r["h"]}
+            return self.page.screenshot(path=path, clip=clip)
+        finally:
+            if grow_w or grow_h:
+                self.page.set_viewport_size(vp)
+                self.page.wait_for_timeout(300)
 
     def canvas(self):
         """The first figure's drawing canvas (ipympl draws the PNG frames into it)."""
@@ -376,14 +465,16 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
         return [f"{label}: figure not drawn after {FIGURE_TIMEOUT_S:.0f} s (canvas {sizes} px)"]
 
     ex.box.scroll_into_view_if_needed()
-    width, room = ex.box.evaluate(JS_WIDTH)
+    need = ex.box.evaluate(JS_BOX_NEED)
+    width, room = need["w"], need["vw"]
     if width > room + 1:
         report.notes.append(
-            f"{label} is {width:.0f} px wide, the notebook shows {room:.0f} px "
-            f"(viewport {page.viewport_size['width']} px): it scrolls sideways"
+            f"{label} is {width:.0f} px wide, the notebook shows {room:.0f} px of it "
+            f"(viewport {page.viewport_size['width']} px, file browser closed)"
         )
     ex.wait_stable(ex.clips())
-    before_png = ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-before.png")
+    entry["size_px"] = [round(need["w"]), round(need["h"])]
+    before_png = ex.whole(out_dir / f"{stem}-explorer{ex.index}-before.png")
     if UPDATE_SCREENSHOTS and entry["notebook"] != _slug(PROBE):
         _save_doc_screenshot(before_png, SCREENSHOTS / f"{stem}-explorer{ex.index}.png")
 
@@ -558,7 +649,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
             f"{label}: keypress -> pixels {entry['latency_ms']:.0f} ms > {LATENCY_FAIL_MS:.0f} ms"
         )
     ex.box.scroll_into_view_if_needed()
-    ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-after.png")
+    ex.whole(out_dir / f"{stem}-explorer{ex.index}-after.png")
     return problems
 
 
@@ -598,9 +689,29 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
         page.evaluate("() => window.jupyterapp.shell.collapseLeft()")
         t["loaded"] = time.monotonic()
         nb.run_all()
+        # queued behind the cells: the controls as the notebook leaves them, before the
+        # kernel handles any message the front end sent while the cells ran
+        as_left = nb.kernel_controls(wait=False)
         nb.wait_idle(timeout=90)
         t["ran"] = time.monotonic()
         dom = nb.wait_widgets_rendered()
+        left, settled = as_left(), None
+        nb.wait_idle(timeout=30)
+        settled = nb.kernel_controls()
+        for mid, (name, value) in left.items():
+            now = settled.get(mid, [name, value])[1]
+            if now == value:
+                continue
+            what = (
+                f"after Run All the front end changed control '{name}' in the kernel from "
+                f"{value} (as the notebook left it) to {now}"
+            )
+            if _float_noise(value, now):
+                report.notes.append(f"{stem}: {what} (float noise of the slider's steps)")
+            elif STRICT_STATE:
+                problems.append(what)
+            else:
+                report.notes.append(f"{stem}: {what} (FLIGHTDYN_BROWSER_STRICT_STATE=0)")
         found, remarks = nb.errors()
         problems += found
         report.notes += [f"{stem}: {r}" for r in remarks]
@@ -643,4 +754,5 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
             lab.shutdown_kernels()
         except Exception as exc:  # noqa: BLE001 - teardown stops the server anyway
             report.notes.append(f"{stem}: kernel shutdown failed: {exc}")
-    assert not problems, f"{notebook.name} in JupyterLab:\n  " + "\n  ".join(problems)
+    if problems:
+        pytest.fail(f"{notebook.name} in JupyterLab:\n  " + "\n  ".join(problems), pytrace=False)
