@@ -1512,6 +1512,7 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
                          fontsize=9, zorder=6)
     ax.set_xlabel(r"Re($\lambda$) [1/s]")
     ax.set_ylabel(r"Im($\lambda$) [1/s]")
+    ax.locator_params(axis="x", nbins=6)
     if zoom_ax is not None and zoom_ax.get_subplotspec() is not None:
         zoom_ax.set_xlabel(r"Re($\lambda$) [1/s]")
     labels = []

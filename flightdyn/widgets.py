@@ -86,11 +86,11 @@ _figure_numbers = itertools.count(1)
 #: draw, on every full redraw.
 _MARGINS = {
     "smd": dict(left=0.065, right=0.985, bottom=0.11, top=0.93, wspace=0.2, hspace=0.3),
-    "longitudinal": dict(left=0.06, right=0.98, bottom=0.065, top=0.965, wspace=0.32,
-                         hspace=0.3),
-    "lateral": dict(left=0.06, right=0.98, bottom=0.065, top=0.965, wspace=0.22,
-                    hspace=0.3),
-    "locus": dict(left=0.07, right=0.99, bottom=0.11, top=0.93, wspace=0.16),
+    "longitudinal": dict(left=0.068, right=0.978, bottom=0.07, top=0.962, wspace=0.36,
+                         hspace=0.32),
+    "lateral": dict(left=0.068, right=0.978, bottom=0.07, top=0.962, wspace=0.25,
+                    hspace=0.32),
+    "locus": dict(left=0.075, right=0.99, bottom=0.115, top=0.93, wspace=0.17),
 }
 
 
@@ -642,7 +642,7 @@ class LongitudinalExplorer(_AircraftExplorer):
 
     def __init__(self, aircraft="b747", condition=2, static_margin=None, *,
                  backend: str = "auto"):
-        super().__init__(figsize=(12.0, 7.6), backend=backend)
+        super().__init__(figsize=(10.6, 7.0), backend=backend)
         cond = self._setup_aircraft(aircraft, condition)
         lo, hi = self._range(self.fc)
         sm = self.fc.static_margin if static_margin is None else static_margin
@@ -821,7 +821,7 @@ class LateralExplorer(_AircraftExplorer):
 
     def __init__(self, aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *,
                  backend: str = "auto"):
-        super().__init__(figsize=(12.0, 7.6), backend=backend)
+        super().__init__(figsize=(10.6, 7.0), backend=backend)
         cond = self._setup_aircraft(aircraft, condition)
         (a0, a1), (b0, b1) = self._ranges(self.fc)
         a = _in_range(self.fc["Cl_beta"] if Cl_beta is None else Cl_beta, a0, a1, "Cl_beta",
@@ -1050,7 +1050,7 @@ class RootLocusExplorer(_AircraftExplorer):
         if parameter not in LOCUS_PARAMETERS:
             raise InputError(f"parameter: expected one of {', '.join(LOCUS_PARAMETERS)}, "
                              f"got {parameter!r}")
-        super().__init__(figsize=(11.0, 4.8), backend=backend)
+        super().__init__(figsize=(10.4, 4.6), backend=backend)
         cond = self._setup_aircraft(aircraft, condition)
         self.parameter = parameter
         axis, default, bounds, step = LOCUS_PARAMETERS[parameter]
