@@ -209,6 +209,16 @@ def _float_noise(a: str, b: str) -> bool:
     return all(abs(p - q) <= 1e-9 * max(1.0, abs(p), abs(q)) for p, q in zip(xs, ys))
 
 
+STATE_HINT = (
+    "hint: while the cells run, an ipywidgets 8 slider (continuous_update=True) answers each "
+    "value the kernel sets with noUiSlider's float-rounded copy (its 'update' event -> "
+    "handleSliderChanged when the numbers differ); when the kernel handles such a message "
+    "after a later cell has set another value, the stale copy wins. Change the "
+    "controls of an explorer that is not displayed, or make the kernel ignore a front-end "
+    "value that is float noise of one it set before."
+)
+
+
 def _slug(path: Path) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "-", path.stem)
 
@@ -742,6 +752,8 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
             c for c in console if c.startswith("error:") and "Failed to load resource" not in c
         ]
         problems += [f"console {c}" for c in bad_console]
+        if any(p.startswith("after Run All the front end changed") for p in problems):
+            problems.append(STATE_HINT)
         if any("not drawn" in p for p in problems) and any("broken" in c for c in bad_console):
             problems.append(IPYMPL_HINT)
     except Exception:
