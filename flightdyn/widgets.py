@@ -71,10 +71,12 @@ SM_RANGE = (0.30, -0.05)
 CL_BETA_RANGE = (-0.041, -0.561)
 CN_BETA_RANGE = (-0.07, 0.69)
 #: Root-locus explorer: (axis, default sweep (start, stop), outer bounds, slider step).
+#: Steps of 0.001: a browser slider snaps its value to min + k step and sends the
+#: snapped value back, so every value of Tables 5.3/5.4 (thousandths) must be on the grid.
 LOCUS_PARAMETERS = {
-    "static_margin": ("longitudinal", SM_RANGE, (-0.20, 0.50), 0.005),
-    "Cl_beta": ("lateral", CL_BETA_RANGE, (-0.80, 0.10), 0.002),
-    "Cn_beta": ("lateral", CN_BETA_RANGE, (-0.20, 0.90), 0.002),
+    "static_margin": ("longitudinal", SM_RANGE, (-0.20, 0.50), 0.001),
+    "Cl_beta": ("lateral", CL_BETA_RANGE, (-0.80, 0.10), 0.001),
+    "Cn_beta": ("lateral", CN_BETA_RANGE, (-0.20, 0.90), 0.001),
 }
 _N_SHORT = 401
 _N_LONG = 601
@@ -245,6 +247,20 @@ def _slider_value(slider) -> float:
     return v
 
 
+def _float_noise(a, b) -> bool:
+    """a differs from b (numbers or tuples) by float rounding only, and is not equal."""
+    aa = a if isinstance(a, (tuple, list)) else (a,)
+    bb = b if isinstance(b, (tuple, list)) else (b,)
+    if len(aa) != len(bb):
+        return False
+    try:
+        pairs = [(float(x), float(y)) for x, y in zip(aa, bb)]
+    except (TypeError, ValueError):
+        return False
+    close = all(abs(x - y) <= 1e-9 * max(1.0, abs(y)) for x, y in pairs)
+    return close and any(x != y for x, y in pairs)
+
+
 def _nearest(value: float, options) -> float:
     return min(options, key=lambda o: abs(o - value))
 
@@ -345,6 +361,8 @@ class Explorer:
         self._plots: list = []
         self._blit = None
         self._suspend = False
+        self._restoring = False
+        self._echoes: dict = {}
         self.state: dict = {}
         self.timings = {"compute": 0.0, "apply": 0.0, "draw": 0.0}
         self.last_error: str | None = None
@@ -377,14 +395,56 @@ class Explorer:
         self.widget.add_class("flightdyn-explorer")
         for name, w in self.controls.items():
             w.observe(self._make_handler(name), names="value")
+            self._kernel_set(name, w.value)  # the browser echoes the first value too
         self.update(full=True)
 
     def _make_handler(self, name):
         def handler(change):
+            widget = self.controls[name]
+            if self._restoring or "value" not in getattr(widget, "_property_lock", {}):
+                self._kernel_set(name, change["new"])  # set from Python, not the browser
+            elif self._stale_echo(name, change["new"]):
+                return
             if self._suspend:
                 return
             self._on_control(name, change)
         return handler
+
+    # A browser slider answers each value the kernel sets with its own float-rounded
+    # copy (ipywidgets 8 / noUiSlider: 1.0 comes back as 0.9999999999999999). When a
+    # cell sets a slider twice, the copy of the first value can reach the kernel after
+    # the second value was set, and would win: the explorer would not show what the
+    # notebook printed. Values set from Python are remembered (the last 8, for 120 s); a
+    # value from the browser that is float noise of one of them (not bitwise equal: an
+    # exact copy is never sent back) is that copy. Of the latest value it is accepted
+    # (the computation removes the noise); of an older one it is stale, and the slider is
+    # put back to the latest.
+    _ECHO_MEMORY = 8
+    _ECHO_SECONDS = 120.0
+
+    def _kernel_set(self, name, value):
+        memory = self._echoes.setdefault(name, [])
+        memory.append((value, time.monotonic()))
+        del memory[: -self._ECHO_MEMORY]
+
+    def _stale_echo(self, name, value) -> bool:
+        memory = self._echoes.get(name, [])
+        now = time.monotonic()
+        memory[:] = [(v, t) for v, t in memory if now - t < self._ECHO_SECONDS]
+        for i, (v, _) in enumerate(memory):
+            if _float_noise(value, v):
+                latest, is_latest = memory[-1][0], i == len(memory) - 1
+                del memory[: i + 1]  # consumed, with everything set before it
+                if is_latest:  # the copy of the latest value: accept it
+                    return False
+                self._restoring, self._suspend = True, True
+                try:
+                    self.controls[name].value = latest
+                finally:
+                    self._restoring, self._suspend = False, False
+                return True
+        memory.clear()  # a move by the user: nothing set before it can come back now
+        return False
 
     def _on_control(self, name, change):
         self.update()
@@ -638,7 +698,7 @@ class LongitudinalExplorer(_AircraftExplorer):
     """
 
     title = "longitudinal"
-    STEP = 0.005
+    STEP = 0.001
 
     def __init__(self, aircraft="b747", condition=2, static_margin=None, *,
                  backend: str = "auto"):
@@ -811,7 +871,7 @@ class LateralExplorer(_AircraftExplorer):
     """
 
     title = "lateral"
-    STEP = 0.002
+    STEP = 0.001
     #: Points of the loci and samples of critical_values (which refines each event to
     #: 1e-10 whatever the sampling): few enough that recomputing the locus of the other
     #: coefficient stays within a few ms per slider move.

@@ -99,6 +99,20 @@ def test_smd_float_noise_from_the_front_end_is_removed(smd):
     smd.controls["zeta"].value = 0.3
 
 
+def test_smd_stale_browser_echo_is_ignored(smd):
+    """A cell sets zeta twice; the browser's float copy of the first arrives last."""
+    zeta = smd.controls["zeta"]
+    zeta.value = 1.0
+    zeta.value = 0.15
+    zeta.set_state({"value": 0.9999999999999999})  # as a front-end message does
+    assert zeta.value == 0.15 and smd.state["zeta"] == 0.15
+    zeta.set_state({"value": 0.15000000000000002})  # the copy of the latest: harmless
+    assert smd.state["zeta"] == 0.15
+    zeta.set_state({"value": 0.5})  # a move by the user
+    assert smd.state["zeta"] == 0.5
+    zeta.value = 0.3
+
+
 def test_smd_slider_is_clamped_to_physical_values(smd):
     smd.controls["zeta"].value = -1.0
     assert smd.controls["zeta"].value == 0.0
