@@ -24,13 +24,17 @@ phasors, loci). A slider move recomputes, puts the new data in the *same* artist
 background + ``draw_artist``), with a full redraw only when axes limits change.
 
 Backends. With ipympl active (``%matplotlib widget``) the figure's canvas is an ipympl
-widget inside the box (built directly from ``ipympl.backend_nbagg.Canvas``, outside
+widget inside the box (a subclass of ``ipympl.backend_nbagg.Canvas`` built outside
 pyplot, so it is never displayed twice and never leaks into pyplot's figure list).
-Otherwise (inline backend, other front ends, Agg in tests) the figure is drawn on an
-Agg canvas and shown as PNG bytes in an ``ipywidgets.Image``; an update redraws into
-the same buffer and replaces the image's value. An Image widget rather than
-``Output`` + ``display(fig)``: outputs sent into an Output widget reach nbval as cell
-outputs (comm routing is a front-end job), an Image's value is widget state only.
+Its draws, blits and frames, and every explorer update, hold one lock: JupyterLab 4.4+
+delivers widget messages on a kernel subshell thread while the canvas's own draw
+requests come on the main thread. It is not drawn before a front end has connected
+(ipympl 0.10 would leave the browser with a broken image). Otherwise (inline backend,
+other front ends, Agg in tests) the figure is drawn on an Agg canvas and shown as PNG
+bytes in an ``ipywidgets.Image``; an update redraws into the same buffer and replaces
+the image's value. An Image widget rather than ``Output`` + ``display(fig)``: outputs
+sent into an Output widget reach nbval as cell outputs (comm routing is a front-end
+job), an Image's value is widget state only.
 """
 
 from __future__ import annotations
