@@ -31,9 +31,14 @@ __all__ = [
     "cycles_to_damp",
     "damping_case",
     "LN2",
+    "NEUTRAL_TOL",
 ]
 
 LN2 = math.log(2.0)
+
+#: |Re(lambda)| below NEUTRAL_TOL * max(1, max|lambda|) is round-off: the root is neutral
+#: (Re = 0, neither a time to half nor to double amplitude).
+NEUTRAL_TOL = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,7 +108,8 @@ class Mode:
         return f"Mode({self.name!r}, lambda={root})"
 
 
-def mode_from_eigenvalue(eigenvalue: complex, vector=None, name: str = "") -> Mode:
+def mode_from_eigenvalue(eigenvalue: complex, vector=None, name: str = "",
+                         neutral_tol: float = 0.0) -> Mode:
     """A Mode with every derived quantity of one root.
 
     Parameters
@@ -113,11 +119,15 @@ def mode_from_eigenvalue(eigenvalue: complex, vector=None, name: str = "") -> Mo
     vector : array_like, optional
         Its eigenvector; normalised so the largest component is 1.
     name : str
+    neutral_tol : float
+        |Re(lambda)| at or below this [1/s] is taken as exactly 0 (neutral).
     """
     lam = complex(eigenvalue)
     if lam.imag < 0:
         lam = lam.conjugate()
         vector = None if vector is None else np.conj(vector)
+    if abs(lam.real) <= neutral_tol:
+        lam = complex(0.0, lam.imag)
     xi, eta = lam.real, lam.imag
     t_half = LN2 / -xi if xi < 0 else None  # Eq. (5.26), n = 2
     t_double = LN2 / xi if xi > 0 else None
@@ -222,7 +232,8 @@ def modes(system) -> tuple[Mode, ...]:
     else:
         named = [("oscillatory" if p else "real", lam, v) for lam, v, p in roots]
         named.sort(key=lambda t: -abs(t[1]))
-    return tuple(mode_from_eigenvalue(lam, v, name) for name, lam, v in named)
+    tol = NEUTRAL_TOL * max(1.0, max(abs(lam) for _, lam, _ in named))
+    return tuple(mode_from_eigenvalue(lam, v, name, tol) for name, lam, v in named)
 
 
 _LON_ORDER = ("short period", "phugoid", "third oscillatory")

@@ -40,7 +40,7 @@ import numpy as np
 import scipy.linalg
 
 from .errors import InputError
-from .modes import Mode, modes
+from .modes import NEUTRAL_TOL, Mode, modes
 from .statespace import StateSpace, as_state_space
 
 __all__ = [
@@ -60,9 +60,8 @@ __all__ = [
     "NEUTRAL_TOL",
 ]
 
-#: |Re(lambda)| below NEUTRAL_TOL * max(1, max|lambda|) counts as neutral, not unstable
-#: (a root at 1e-15 from rounding would otherwise "double" in 1e15 s).
-NEUTRAL_TOL = 1e-9
+# NEUTRAL_TOL (from modes.py): |Re(lambda)| below NEUTRAL_TOL * max(1, max|lambda|) is
+# neutral, not unstable (a root at 1e-15 from rounding would otherwise "double" in 1e15 s).
 #: cond(Q) above this and the modal expansion (5.34) would keep fewer than ~8 digits.
 _COND_MAX = 1e8
 #: a grid with |t_k - t_0 - k dt| below this fraction of dt, and ||A||_1 times it below

@@ -219,3 +219,13 @@ def test_property_747_modes_always_named_and_complete(fc2, sm, cnb, clb):
         ms = fd.modes(plant)
         assert sum(len(m.roots) for m in ms) == 4
         assert all(m.name for m in ms)
+
+
+def test_neutral_root_at_zero_static_margin_is_exactly_neutral(fc2):
+    # at SM = 0 a phugoid root sits at 0 up to round-off (Fig. 5.7): neither a time to
+    # half nor to double amplitude (not 1e17 s), and the table prints no noise
+    ms = fd.modes(fd.longitudinal(fc2.with_static_margin(0.0)))
+    neutral = [m for m in ms if m.eigenvalue == 0]
+    assert len(neutral) == 1 and neutral[0].name == "phugoid"
+    assert neutral[0].t_half is None and neutral[0].t_double is None
+    assert "e+" not in fd.format_mode_table(ms)
