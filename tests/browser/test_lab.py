@@ -192,6 +192,7 @@ JS_KERNEL_EXPR = """async (expr) => {
   const f = k.requestExecute({code: '', silent: true, store_history: false,
                               user_expressions: {out: expr}});
   const reply = await f.done;
+  if (reply.content.status !== 'ok') return 'NOT RUN ' + reply.content.status;
   const r = reply.content.user_expressions.out;
   return r.status === 'ok' ? r.data['text/plain'] : 'ERROR ' + r.ename + ': ' + r.evalue;
 }"""
@@ -287,7 +288,11 @@ class Page:
         )
 
         def result():
+            """The controls, or None if the kernel did not run the request (an earlier
+            cell failed: Run All's queue, this request included, was aborted)."""
             text = self.page.evaluate("(h) => h.p", handle)
+            if text.startswith("NOT RUN"):
+                return None
             if text.startswith("ERROR"):
                 raise AssertionError(f"asking the kernel for the controls: {text}")
             return json.loads(ast.literal_eval(text))
@@ -705,9 +710,9 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
         nb.wait_idle(timeout=90)
         t["ran"] = time.monotonic()
         dom = nb.wait_widgets_rendered()
-        left, settled = as_left(), None
+        left = as_left() or {}
         nb.wait_idle(timeout=30)
-        settled = nb.kernel_controls()
+        settled = nb.kernel_controls() or {}
         for mid, (name, value) in left.items():
             now = settled.get(mid, [name, value])[1]
             if now == value:
