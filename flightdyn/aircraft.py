@@ -17,6 +17,7 @@ from dataclasses import replace as _dc_replace
 from pathlib import Path
 from types import MappingProxyType
 
+from ._checks import number
 from .atmosphere import G0, MAX_ALTITUDE, atmosphere
 from .errors import DataError, InputError
 
@@ -196,9 +197,9 @@ class FlightCondition:
         for name, value in changes.items():
             where = f"{self.label}: {name}"
             if name in COEFFICIENTS:
-                coefficients[name] = _input_number(value, where)
+                coefficients[name] = number(value, where)
             elif name in ("altitude", "mach", "W", "Iy", "Ix", "Iz", "Ixz", "S", "cbar", "b"):
-                fields[name] = _input_number(value, where)
+                fields[name] = number(value, where)
             else:
                 raise InputError(_unknown(name, "coefficient or field"))
         new = _dc_replace(self, coefficients=MappingProxyType(coefficients), **fields)
@@ -216,20 +217,8 @@ class FlightCondition:
         static_margin : float
             Static margin [fraction of cbar]; negative is statically unstable.
         """
-        sm = _input_number(static_margin, f"{self.label}: static_margin")
+        sm = number(static_margin, f"{self.label}: static_margin")
         return self.replace(Cm_alpha=-self.coefficients["CL_alpha"] * sm)
-
-
-def _input_number(value, where: str) -> float:
-    if isinstance(value, bool):
-        raise InputError(f"{where}: expected a number, got {value!r}")
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: expected a number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise InputError(f"{where}: expected a finite number, got {value!r}")
-    return x
 
 
 def _unknown(name: str, what: str) -> str:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from ._checks import readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
 from .modes import modes
@@ -57,12 +58,6 @@ _SUBDIVIDE = 8
 
 
 # -- results --------------------------------------------------------------------
-
-def _frozen(a) -> np.ndarray:
-    a = np.array(a)
-    a.setflags(write=False)
-    return a
-
 
 @dataclass(frozen=True, eq=False)
 class Locus:
@@ -449,8 +444,8 @@ def sweep(fc: FlightCondition, parameter: str, values, axis: str = "longitudinal
 def _make_locus(family: _Family, v: np.ndarray) -> Locus:
     _, lam, osc, names = _locus_arrays(family, v)
     return Locus(
-        parameter=family.parameter, values=_frozen(v), eigenvalues=_frozen(lam),
-        mode_names=_frozen(names), branch_names=_frozen(names[0]), oscillatory=_frozen(osc),
+        parameter=family.parameter, values=readonly(v), eigenvalues=readonly(lam),
+        mode_names=readonly(names), branch_names=readonly(names[0]), oscillatory=readonly(osc),
         axis=family.axis, exact=family.exact, label=family.fc.label, method=family.method,
     )
 

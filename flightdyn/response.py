@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from ._checks import number, readonly
 from .errors import InputError
 from .modes import NEUTRAL_TOL, Mode, modes
 from .statespace import StateSpace, as_state_space
@@ -127,21 +128,6 @@ def _vector(x0, sys: StateSpace, name: str = "x0") -> np.ndarray:
     if not np.all(np.isfinite(x)):
         raise InputError(f"{name}: contains a non-finite value")
     return x
-
-
-def _scalar(value, name: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: expected a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise InputError(f"{name}: must be finite, got {value!r}")
-    return v
-
-
-def _readonly(a: np.ndarray) -> np.ndarray:
-    a.setflags(write=False)
-    return a
 
 
 # -- the matrix exponential on a time grid ---------------------------------------------
@@ -474,9 +460,9 @@ def simulate(system, t, x0=None, u=None) -> Response:
         X = _free(sys.A, x0, t) if U is None else _forced(sys, t, U, x0)
     X = _finite(X, sys, t)
     stable, unstable, message = _stability(sys)
-    return Response(_readonly(t.copy()), _readonly(X), sys.states, sys.state_units,
-                    None if U is None else _readonly(U), sys.inputs, stable, unstable,
-                    message)
+    U = None if U is None else readonly(U, copy=False)
+    return Response(readonly(t), readonly(X, copy=False), sys.states, sys.state_units, U,
+                    sys.inputs, stable, unstable, message)
 
 
 def forced_response(system, t, inputs, x0=None) -> Response:
@@ -521,17 +507,17 @@ def step_input(t, amplitude: float = 1.0, t0: float = 0.0) -> np.ndarray:
     Returns an (N,) array on the grid t (a sample at t0 itself is already on).
     """
     t = _grid(t)
-    a, t0 = _scalar(amplitude, "amplitude"), _scalar(t0, "t0")
+    a, t0 = number(amplitude, "amplitude"), number(t0, "t0")
     return np.where(t >= t0 - _edge_tol(t), a, 0.0)
 
 
 def pulse_input(t, width: float, amplitude: float = 1.0, t0: float = 0.0) -> np.ndarray:
     """Rectangular pulse: ``amplitude`` on t0 <= t < t0 + width [s], zero elsewhere."""
     t = _grid(t)
-    w = _scalar(width, "width")
+    w = number(width, "width")
     if w <= 0:
         raise InputError(f"width: must be positive [s], got {width!r}")
-    a, t0 = _scalar(amplitude, "amplitude"), _scalar(t0, "t0")
+    a, t0 = number(amplitude, "amplitude"), number(t0, "t0")
     e = _edge_tol(t)
     return np.where((t >= t0 - e) & (t < t0 + w - e), a, 0.0)
 
@@ -539,10 +525,10 @@ def pulse_input(t, width: float, amplitude: float = 1.0, t0: float = 0.0) -> np.
 def doublet_input(t, width: float, amplitude: float = 1.0, t0: float = 0.0) -> np.ndarray:
     """Doublet: +amplitude on [t0, t0 + width), -amplitude on [t0 + width, t0 + 2 width)."""
     t = _grid(t)
-    w = _scalar(width, "width")
+    w = number(width, "width")
     if w <= 0:
         raise InputError(f"width: must be positive [s], got {width!r}")
-    a, t0 = _scalar(amplitude, "amplitude"), _scalar(t0, "t0")
+    a, t0 = number(amplitude, "amplitude"), number(t0, "t0")
     e = _edge_tol(t)
     first = (t >= t0 - e) & (t < t0 + w - e)
     second = (t >= t0 + w - e) & (t < t0 + 2 * w - e)
@@ -644,9 +630,9 @@ def modal_expansion(system, x0, t) -> ModalExpansion:
         C = np.real((a[:, None, None] * e[:, :, None]) * Q.T[:, None, :])  # Eq. (5.34)
     C = _finite(C, sys, t)
     x = C.sum(axis=0)
-    return ModalExpansion(_readonly(t.copy()), _readonly(Q), _readonly(a), _readonly(lam),
-                          _names_per_eigenvalue(sys, lam), _readonly(C), _readonly(x),
-                          sys.states)
+    frozen = (readonly(arr, copy=False) for arr in (Q, a, lam))
+    return ModalExpansion(readonly(t), *frozen, _names_per_eigenvalue(sys, lam),
+                          readonly(C, copy=False), readonly(x, copy=False), sys.states)
 
 
 # -- initial conditions (Figs. 5.4, 5.6, 5.8, 5.9) --------------------------------------
@@ -817,12 +803,12 @@ def spring_mass_damper_response(zeta: float, wn: float, t, x0: float = 1.0,
     x, xdot : ndarray (N,)
         Displacement and velocity.
     """
-    zeta, wn = _scalar(zeta, "zeta"), _scalar(wn, "wn")
+    zeta, wn = number(zeta, "zeta"), number(wn, "wn")
     if zeta < 0:
         raise InputError(f"zeta: must be >= 0 (Eq. 5.6: zeta = sqrt(c^2/4mk)), got {zeta!r}")
     if wn <= 0:
         raise InputError(f"wn: must be positive [rad/s], got {wn!r}")
-    x0, xd0 = _scalar(x0, "x0"), _scalar(xdot0, "xdot0")
+    x0, xd0 = number(x0, "x0"), number(xdot0, "xdot0")
     t = _smd_times(t, "t")
     return _smd(zeta, wn, t, x0, xd0)
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._checks import readonly
 from .aircraft import FlightCondition
 from .derivatives import Derivatives, dimensional_derivatives
 from .errors import InputError
@@ -30,12 +31,6 @@ _LAT_STATES = ("v", "p", "phi", "r")
 _LAT_UNITS = ("ft/s", "rad/s", "rad", "rad/s")
 _LAT_SCALED = ("beta", "p", "phi", "r")
 _LAT_SCALED_UNITS = ("rad", "rad/s", "rad", "rad/s")
-
-
-def _frozen(a) -> np.ndarray:
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,15 +74,15 @@ class StateSpace:
     scale: np.ndarray | None = None
 
     def __post_init__(self):
-        A = _frozen(self.A)
+        A = readonly(self.A, dtype=float)
         if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
             raise InputError(f"A: expected a non-empty square matrix, got shape {A.shape}")
         if not np.all(np.isfinite(A)):
             raise InputError("A: contains a non-finite entry")
         n = A.shape[0]
-        B = _frozen(np.zeros((n, 0)) if self.B is None else self.B)
+        B = readonly(np.zeros((n, 0)) if self.B is None else self.B, dtype=float)
         if B.ndim == 1:
-            B = _frozen(B.reshape(n, -1))
+            B = readonly(B.reshape(n, -1), dtype=float)
         if B.shape[0] != n:
             raise InputError(f"B: expected {n} rows to match A, got shape {B.shape}")
         if len(self.states) != n:
@@ -95,7 +90,7 @@ class StateSpace:
         object.__setattr__(self, "A", A)
         object.__setattr__(self, "B", B)
         scale = np.ones(n) if self.scale is None else self.scale
-        object.__setattr__(self, "scale", _frozen(scale))
+        object.__setattr__(self, "scale", readonly(scale, dtype=float))
 
     @property
     def n(self) -> int:

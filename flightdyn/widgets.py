@@ -50,6 +50,7 @@ from collections import OrderedDict
 import numpy as np
 
 from . import loci, phasors, plotting, response
+from ._checks import number
 from .aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from .errors import DataError, InputError
 from .modes import damping_case, modes, second_order_roots
@@ -213,20 +214,8 @@ def _condition(ac: Aircraft, condition) -> FlightCondition:
         raise InputError(f"condition: {exc}") from None
 
 
-def _number(value, name: str) -> float:
-    if isinstance(value, bool):
-        raise InputError(f"{name}: expected a number, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: expected a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise InputError(f"{name}: expected a finite number, got {value!r}")
-    return v
-
-
 def _in_range(value, lo: float, hi: float, name: str, what: str = "") -> float:
-    v = _number(value, name)
+    v = number(value, name)
     lo, hi = min(lo, hi), max(lo, hi)
     if not lo - 1e-12 <= v <= hi + 1e-12:
         extra = f" ({what})" if what else ""
