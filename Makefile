@@ -20,8 +20,10 @@ $(STAMP): requirements.txt requirements-dev.txt pyproject.toml
 
 setup: $(STAMP)
 
+# One BLAS thread: the plants are 4x4, and waking BLAS threads costs more than the
+# arithmetic (a slider redraw measured about twice as fast in the kernel this way).
 lab: setup
-	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG)
+	OPENBLAS_NUM_THREADS=1 $(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG)
 
 test: setup
 	$(VENV)/bin/ruff check flightdyn tests benchmarks tools
