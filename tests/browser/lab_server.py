@@ -132,11 +132,13 @@ class LabServer:
             f.write_text(json.dumps(value))
         env = {k: v for k, v in os.environ.items() if not k.startswith(("JUPYTER", "JPY_"))}
         env.update({k: str(v) for k, v in dirs.items()})
-        # kernels import flightdyn from the working tree (it is not installed in the venv)
+        # kernels import flightdyn from this working tree (also when the venv's editable
+        # install points at another clone)
         env["PYTHONPATH"] = os.pathsep.join(
             [str(REPO), *filter(None, [os.environ.get("PYTHONPATH")])]
         )
         env["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"
+        env["OPENBLAS_NUM_THREADS"] = "1"  # as `make lab` runs the kernels (see Makefile)
         env.pop("MPLBACKEND", None)
         return env
 
