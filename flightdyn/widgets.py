@@ -240,6 +240,34 @@ def _slider_value(slider) -> float:
     return v
 
 
+def _snap(value, slider):
+    """``value`` (a number or a range tuple) put on the slider's step grid, as the
+    browser's slider puts a value the kernel sets."""
+    step = float(getattr(slider, "step", 0) or 0)
+    if step <= 0:
+        return value
+    lo = float(slider.min)
+
+    def one(v):
+        return lo + round((float(v) - lo) / step) * step
+
+    if isinstance(value, (tuple, list)):
+        return tuple(one(v) for v in value)
+    try:
+        return one(value)
+    except (TypeError, ValueError):
+        return value
+
+
+def _is_echo(value, sent, slider) -> bool:
+    """``value`` from the browser is its copy of ``sent`` (a value set from Python):
+    float noise of it, or of it snapped to the step grid, or the snapped value itself."""
+    snapped = _snap(sent, slider)
+    if _float_noise(value, sent) or _float_noise(value, snapped):
+        return True
+    return snapped != sent and value == snapped
+
+
 def _float_noise(a, b) -> bool:
     """a differs from b (numbers or tuples) by float rounding only, and is not equal."""
     aa = a if isinstance(a, (tuple, list)) else (a,)
@@ -408,9 +436,10 @@ class Explorer:
     # cell sets a slider twice, the copy of the first value can reach the kernel after
     # the second value was set, and would win: the explorer would not show what the
     # notebook printed. Values set from Python are remembered (the last 8, for 120 s); a
-    # value from the browser that is float noise of one of them (not bitwise equal: an
-    # exact copy is never sent back) is that copy. Of the latest value it is accepted
-    # (the computation removes the noise); of an older one it is stale, and the slider is
+    # value from the browser that is float noise of one of them, or that value put on the
+    # slider's step grid (a condition's own static margin 0.22105 comes back as 0.221 +
+    # noise), is that copy (an exact copy is never sent back). Of the latest value it is
+    # accepted (the computation removes the noise); of an older one it is stale, and the slider is
     # put back to the latest.
     _ECHO_MEMORY = 8
     _ECHO_SECONDS = 120.0
@@ -424,8 +453,9 @@ class Explorer:
         memory = self._echoes.get(name, [])
         now = time.monotonic()
         memory[:] = [(v, t) for v, t in memory if now - t < self._ECHO_SECONDS]
+        slider = self.controls[name]
         for i, (v, _) in enumerate(memory):
-            if _float_noise(value, v):
+            if _is_echo(value, v, slider):
                 latest, is_latest = memory[-1][0], i == len(memory) - 1
                 del memory[: i + 1]  # consumed, with everything set before it
                 if is_latest:  # the copy of the latest value: accept it

@@ -1,6 +1,15 @@
+import os
+
 import pytest
+from hypothesis import settings
 
 import flightdyn as fd
+
+# CI runs the property tests with a fixed seed (a red CI must be reproducible); locally
+# they explore new examples every run.
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @pytest.fixture(scope="session")

@@ -205,8 +205,12 @@ def test_property_conjugate_pairs_are_never_split(entries):
     ms = fd.modes(A)
     roots = [r for m in ms for r in m.roots]
     assert len(roots) == 4
-    np.testing.assert_allclose(np.sort_complex(np.array(roots)),
-                               np.sort_complex(np.linalg.eigvals(A)), atol=1e-5)
+    # the same multiset as eigvals (matched by distance: a sort order would change when a
+    # round-off real part is snapped to zero, Hypothesis found A = [[1e-17, ...]])
+    left = list(np.linalg.eigvals(A))
+    for r in roots:
+        k = int(np.argmin([abs(r - e) for e in left]))
+        assert abs(r - left.pop(k)) < 1e-5
     for m in ms:
         assert m.eigenvalue.imag >= 0
 

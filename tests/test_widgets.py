@@ -393,3 +393,19 @@ def test_ipympl_canvas_is_the_figure_widget():
         np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
     finally:
         ex.close()
+
+
+def test_stale_echo_of_an_off_grid_initial_value_is_ignored():
+    """Found by the browser test: the slider starts at the condition's own static margin
+    0.22105 (off the 0.001 grid); the browser answers with 0.221 + noise, which can reach
+    the kernel after a notebook cell has set 0.01 and must not win."""
+    ex = widgets.longitudinal_explorer("b747", condition=2, backend="image")
+    try:
+        sm = ex.controls["static_margin"]
+        ex.controls["static_margin"].value = 0.01
+        sm.set_state({"value": 0.22100000000000009})  # the late copy of the first value
+        assert sm.value == 0.01 and ex.state["static_margin"] == pytest.approx(0.01)
+        sm.set_state({"value": 0.2})  # a real move by the user still works
+        assert ex.state["static_margin"] == pytest.approx(0.2)
+    finally:
+        ex.close()
