@@ -27,7 +27,7 @@ lab: setup
 
 test: setup
 	$(VENV)/bin/ruff check flightdyn tests benchmarks tools
-	$(PY) -m pytest -p no:cacheprovider tests notebooks \
+	$(PY) -m pytest -p no:cacheprovider -rs tests notebooks \
 	    --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg \
 	    --ignore=notebooks/homework/build
 	$(PY) -m flightdyn modes b747 --condition 2 --axis lateral

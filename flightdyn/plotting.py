@@ -37,6 +37,7 @@ __all__ = [
     "STATE_COLORS",
     "STATE_LABELS",
     "PARAMETER_LABELS",
+    "PARAMETER_TEXT",
     "mode_color",
     "state_color",
     "state_label",
@@ -103,6 +104,15 @@ PARAMETER_LABELS = {
     "zeta": r"$\zeta$",
     "wn": r"$\omega_n$",
 }
+#: The same without mathtext, for texts that change on every slider move: a changed
+#: mathtext string is parsed again (about 6 ms a time here), Unicode text is not.
+PARAMETER_TEXT = {
+    "static_margin": "static margin",
+    "Cl_beta": "C\u2097\u1d66",  # C, subscript l, subscript beta
+    "Cn_beta": "C\u2099\u1d66",  # C, subscript n, subscript beta
+    "zeta": "\u03b6",
+    "wn": "\u03c9\u2099",
+}
 
 _UNSTABLE_COLOR = "#b00020"
 _GRID_COLOR = "#b0b0b0"
@@ -129,9 +139,12 @@ def state_label(name: str, unit: str | None = None) -> str:
     return f"{label} [{unit}]" if unit else label
 
 
-def parameter_label(name: str) -> str:
-    """Display label of a locus parameter ('static margin', '$C_{l_\\beta}$', ...)."""
-    return PARAMETER_LABELS.get(name, name)
+def parameter_label(name: str, plain: bool = False) -> str:
+    """Display label of a locus parameter ('static margin', '$C_{l_\\beta}$', ...).
+
+    With ``plain``, the Unicode form without mathtext (:data:`PARAMETER_TEXT`).
+    """
+    return (PARAMETER_TEXT if plain else PARAMETER_LABELS).get(name, name)
 
 
 def status_label(unstable_modes=(), clipped: bool = False) -> str:
@@ -958,7 +971,9 @@ class PhasorPlot(_Drawn):
 
     @property
     def animated(self) -> list:
-        return [*self.arrows.values(), *self.labels.values(), self.note, self.title]
+        # the title is not here: it changes only with the mode's name (update marks
+        # stale_static then), and a text costs as much to draw as all the arrows
+        return [*self.arrows.values(), *self.labels.values(), self.note]
 
     def update(self, phasor, states=None, title: str | None = None) -> None:
         """Move the same arrows to a new Phasor (or complex values in the same states)."""
@@ -981,8 +996,9 @@ class PhasorPlot(_Drawn):
             if mag < _SMALL_PHASOR:
                 small.append(f"{STATE_LABELS.get(s, s)} ({mag:.3f})")
         self.note.set_text("too small to see: " + ", ".join(small) if small else "")
-        if title is not None:
+        if title is not None and title != self.title.get_text():
             self.title.set_text(title)
+            self.stale_static = True
 
 
 def _phasor_values(phasor, states=None):
@@ -1059,16 +1075,26 @@ def _locus_arrays(locus):
 
 
 def _segments(ev: np.ndarray, names: np.ndarray):
-    """Segments (one per step per branch) and their colours by mode name."""
+    """Polylines of the branches, one per run of a mode name, and their colours.
+
+    Branch j is cut where its mode name changes: step k (from ``ev[k, j]`` to
+    ``ev[k + 1, j]``) is coloured by ``names[k, j]``, and consecutive runs share their
+    end point, so the branch is drawn unbroken. A few polylines instead of one segment
+    per step: a slider that moves the locus (the lateral explorer) redraws 4-8 paths,
+    not 800.
+    """
     N, n = ev.shape
     if N < 2:
-        return np.empty((0, 2, 2)), []
-    a = ev[:-1].T.ravel()
-    b = ev[1:].T.ravel()
-    segs = np.stack([np.column_stack([a.real, a.imag]), np.column_stack([b.real, b.imag])],
-                    axis=1)
-    colors = [mode_color(nm) for nm in names[:-1].T.ravel()]
-    return segs, colors
+        return [], []
+    lines, colors = [], []
+    for j in range(n):
+        xy = np.column_stack([ev[:, j].real, ev[:, j].imag])
+        step_names = names[:-1, j]
+        cuts = [0, *(np.flatnonzero(step_names[1:] != step_names[:-1]) + 1), N - 1]
+        for a, b in zip(cuts[:-1], cuts[1:]):
+            lines.append(xy[a:b + 1])
+            colors.append(mode_color(step_names[a]))
+    return lines, colors
 
 
 def _arrow_points(z: np.ndarray, box=None):

@@ -40,7 +40,6 @@ job), an Image's value is widget state only.
 from __future__ import annotations
 
 import html
-import io
 import itertools
 import math
 import threading
@@ -49,7 +48,7 @@ from collections import OrderedDict
 
 import numpy as np
 
-from . import loci, phasors, plotting, response
+from . import _png, loci, phasors, plotting, response
 from ._checks import number
 from .aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from .errors import DataError, InputError
@@ -174,7 +173,7 @@ def _locked_canvas_class():
 
             def get_diff_image(self):
                 with self.draw_lock:
-                    return super().get_diff_image()
+                    return _png.diff_frame(self) or super().get_diff_image()
 
         _LOCKED_CANVAS = LockedCanvas
     return _LOCKED_CANVAS
@@ -182,12 +181,7 @@ def _locked_canvas_class():
 
 def _png_of_buffer(canvas) -> bytes:
     """PNG of what the Agg canvas buffer holds now (after a draw or a blit)."""
-    from PIL import Image
-
-    rgba = np.asarray(canvas.buffer_rgba())
-    buf = io.BytesIO()
-    Image.fromarray(rgba[..., :3]).save(buf, format="png", compress_level=1)
-    return buf.getvalue()
+    return _png.encode_rgba(np.asarray(canvas.buffer_rgba()))
 
 
 # -- argument checks ------------------------------------------------------------------
@@ -311,12 +305,6 @@ def _free(plant, x0, t):
         out = np.full((t.size, plant.n), np.nan)
         out[keep] = response.free_response(plant, x0, t[keep])
         return out
-
-
-def _fmt_lambda(lam: complex) -> str:
-    if lam.imag > 0:
-        return f"{lam.real:.4f} ± {lam.imag:.4f}i"
-    return f"{lam.real:.4f}"
 
 
 def _critical_text(c) -> str:
@@ -696,7 +684,12 @@ class _AircraftExplorer(Explorer):
 
 
 def _phasor_title(ph) -> str:
-    return f"{ph.mode}: λ = {_fmt_lambda(ph.eigenvalue)} 1/s"
+    """The mode's name: its roots are in the mode table below the figure.
+
+    A title that changed with every move would be redrawn on every blit (a text costs
+    more to draw than all the arrows); this one changes with the mode only.
+    """
+    return ph.mode
 
 
 def _pick(ms, *names):
@@ -783,7 +776,7 @@ class LongitudinalExplorer(_AircraftExplorer):
         ]
         self.locus_plot = plotting.plot_root_locus(
             s["locus"], ax=loc, zoom_ax=zoom, current=s["roots"], current_names=s["names"],
-            value=s["static_margin"], critical=s["critical"])
+            critical=s["critical"])  # the value is in the status line above
         self._plots = [self.response_plot, *self.phasor_plots, self.locus_plot]
 
     def _on_control(self, name, change):
@@ -853,7 +846,7 @@ class LongitudinalExplorer(_AircraftExplorer):
                                   status=s["status"], unstable=bool(s["status"]))
         for plot, ph in zip(self.phasor_plots, s["phasors"]):
             plot.update(ph, title=_phasor_title(ph))
-        lp.update(s["roots"], s["names"], value=s["static_margin"])
+        lp.update(s["roots"], s["names"])
 
 
 def longitudinal_explorer(aircraft="b747", condition=2, static_margin=None, *,
@@ -1083,9 +1076,10 @@ class LateralExplorer(_AircraftExplorer):
             if fresh:
                 lp.set_view(*views[name])
             other = "Cn_beta" if name == "Cl_beta" else "Cl_beta"
-            lp.update(s["roots"], s["names"], text=(
-                f"{plotting.parameter_label(name)} = {s[name]:.3f}\n"
-                f"(at {plotting.parameter_label(other)} = {s[other]:.3f})"))
+            # the locus holds the other coefficient fixed: say at what (the current
+            # values themselves are in the status line above)
+            lp.update(s["roots"], s["names"],
+                      text=f"at {plotting.parameter_label(other, plain=True)} = {s[other]:.3f}")
         self._fresh, self._applied = False, True
         self.response_plot.update((s["t_short"], s["x_short"]), (s["t_long"], s["x_long"]),
                                   status=s["status"], unstable=bool(s["status"]))
@@ -1206,7 +1200,7 @@ class RootLocusExplorer(_AircraftExplorer):
         ax, zoom = fig.subplots(1, 2, width_ratios=[1.4, 1.0], gridspec_kw=_MARGINS["locus"])
         self.locus_plot = plotting.plot_root_locus(
             s["locus"], ax=ax, zoom_ax=zoom, current=s["roots"], current_names=s["names"],
-            value=s["value"], critical=s["critical"])
+            critical=s["critical"])  # the value is in the status line above
         self._plots = [self.locus_plot]
 
     def _on_control(self, name, change):
@@ -1291,7 +1285,7 @@ class RootLocusExplorer(_AircraftExplorer):
         if key != getattr(self, "_shown", None):
             lp.set_locus(s["locus"], s["critical"], rescale=True)
             self._shown = key
-        lp.update(s["roots"], s["names"], value=s["value"])
+        lp.update(s["roots"], s["names"])
         self.critical_html.value = s["critical_html"]
 
 

@@ -21,3 +21,24 @@ def b747():
 def fc2(b747):
     """Boeing 747, condition 2: the notes' worked example (M = 0.25, sea level)."""
     return b747.condition(2)
+
+
+@pytest.fixture(scope="session")
+def locus_steps():
+    """The steps a locus plot's branches draw: (starts (K, 2), RGBA colours (K, 4)).
+
+    A LocusPlot draws each branch as polylines, one per run of a mode name, sharing end
+    points; this undoes that: step k of branch j (from eigenvalues[k, j]) is row
+    j * (N - 1) + k, coloured as the polyline that holds it.
+    """
+    import numpy as np
+
+    def steps(branches):
+        starts, colors = [], []
+        for line, color in zip(branches.get_segments(), branches.get_colors()):
+            line = np.asarray(line)
+            starts.extend(line[:-1])
+            colors.extend([color] * (len(line) - 1))
+        return np.array(starts), np.array(colors)
+
+    return steps

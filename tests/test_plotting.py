@@ -145,7 +145,13 @@ def test_phasor_arrows_point_at_the_components(lon):
     assert drawn.labels["alpha"].get_text() == r"$\alpha$"
     arrow = drawn.arrows["theta"]
     ph2 = phasors.phasor(lon, ms[1])
+    assert not drawn.stale_static
     drawn.update(ph2, title="phugoid")
+    # the title is outside the blitted artists: a new title asks for a full redraw
+    assert drawn.stale_static and drawn.title not in drawn.animated
+    drawn.stale_static = False
+    drawn.update(ph2, title="phugoid")
+    assert not drawn.stale_static
     assert drawn.arrows["theta"] is arrow
     k = ph2.states.index("theta")
     assert arrow.xy == pytest.approx((ph2.values[k].real, ph2.values[k].imag))
@@ -167,20 +173,22 @@ def lon_locus(fc2):
     return loci.sweep(fc2, "static_margin", np.linspace(0.30, -0.05, 141))
 
 
-def test_root_locus_branches_coloured_by_mode_with_markers(fc2, lon_locus):
+def test_root_locus_branches_coloured_by_mode_with_markers(fc2, lon_locus, locus_steps):
     crit = loci.critical_values(fc2, "static_margin", (0.30, -0.05))
     drawn = plotting.plot_root_locus(lon_locus, critical=crit)
     N, n = lon_locus.eigenvalues.shape
-    segs = drawn.branches.get_segments()
-    assert len(segs) == (N - 1) * n
-    # segment k of branch j starts at eigenvalues[k, j]
-    j, k = 2, 10
-    start = segs[j * (N - 1) + k][0]
-    z = lon_locus.eigenvalues[k, j]
-    assert start == pytest.approx([z.real, z.imag])
-    colors = drawn.branches.get_colors()
-    expected = matplotlib.colors.to_rgba(plotting.mode_color(lon_locus.mode_names[k, j]))
-    assert tuple(colors[j * (N - 1) + k]) == pytest.approx(expected)
+    # one polyline per run of a mode name (the short period becomes the third
+    # oscillatory mode, Fig. 5.7): far fewer paths than steps
+    assert n <= len(drawn.branches.get_segments()) < 4 * n
+    starts, colors = locus_steps(drawn.branches)
+    assert len(starts) == (N - 1) * n
+    # every step k of every branch j starts at eigenvalues[k, j], in its mode's colour
+    ev = lon_locus.eigenvalues
+    np.testing.assert_allclose(starts[:, 0], ev[:-1].T.ravel().real)
+    np.testing.assert_allclose(starts[:, 1], ev[:-1].T.ravel().imag)
+    expected = [matplotlib.colors.to_rgba(plotting.mode_color(nm))
+                for nm in lon_locus.mode_names[:-1].T.ravel()]
+    np.testing.assert_allclose(colors, expected)
     np.testing.assert_allclose(drawn.start.get_offsets(),
                                np.column_stack([lon_locus.eigenvalues[0].real,
                                                 lon_locus.eigenvalues[0].imag]))
@@ -227,13 +235,15 @@ def test_root_locus_current_point_moves_in_place(fc2, lon_locus):
     assert drawn.value_text.get_text() == "static margin = 0.05"
 
 
-def test_set_locus_reuses_artists(fc2, lon_locus, b747):
+def test_set_locus_reuses_artists(fc2, lon_locus, b747, locus_steps):
     drawn = plotting.plot_root_locus(lon_locus)
     branches = drawn.branches
     other = loci.sweep(b747.condition(5), "static_margin", np.linspace(0.30, -0.05, 71))
     drawn.set_locus(other)
     assert drawn.branches is branches
-    assert len(branches.get_segments()) == 70 * 4
+    starts, _ = locus_steps(branches)
+    assert len(starts) == 70 * 4
+    np.testing.assert_allclose(starts[:, 0], other.eigenvalues[:-1].T.ravel().real)
 
 
 def test_lateral_locus_fig_5_11(fc2):

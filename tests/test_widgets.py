@@ -5,6 +5,7 @@ that value, the figure must be the same object (updated, not rebuilt), and the t
 outputs (mode table, summary) must follow.
 """
 
+import io
 import threading
 
 import matplotlib
@@ -184,14 +185,15 @@ def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
     assert lon_ex.response_plot.short.lines["alpha"] is line
 
 
-def test_longitudinal_locus_is_the_sweep_over_the_slider(lon_ex, fc2):
+def test_longitudinal_locus_is_the_sweep_over_the_slider(lon_ex, fc2, locus_steps):
     sm = lon_ex.controls["static_margin"]
     locus = lon_ex.state["locus"]
     assert locus.values[0] == pytest.approx(sm.max) and locus.values[-1] == pytest.approx(sm.min)
     ref = loci.sweep(fc2, "static_margin", locus.values)
     np.testing.assert_allclose(locus.eigenvalues, ref.eigenvalues)
-    segs = lon_ex.locus_plot.branches.get_segments()
-    assert len(segs) == (len(locus.values) - 1) * 4
+    starts, _ = locus_steps(lon_ex.locus_plot.branches)
+    assert len(starts) == (len(locus.values) - 1) * 4
+    np.testing.assert_allclose(starts[:, 1], locus.eigenvalues[:-1].T.ravel().imag)
     # not recomputed per slider move
     sm.value = 0.1
     assert lon_ex.state["locus"] is locus
@@ -391,6 +393,15 @@ def test_ipympl_canvas_is_the_figure_widget():
         ex.controls["zeta"].value = 0.5
         x, _ = response.spring_mass_damper_response(0.5, 1.0, ex.t)
         np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
+        # frames go out through flightdyn._png (4x faster than matplotlib's encoding)
+        # and hold the canvas's pixels
+        from PIL import Image
+
+        canvas._png_is_old, canvas._force_full = True, True
+        frame = canvas.get_diff_image()
+        assert canvas._current_image_mode == "full"
+        np.testing.assert_array_equal(np.asarray(Image.open(io.BytesIO(frame))),
+                                      np.asarray(canvas.buffer_rgba()))
     finally:
         ex.close()
 
