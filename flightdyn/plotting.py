@@ -105,7 +105,7 @@ PARAMETER_LABELS = {
     "wn": r"$\omega_n$",
 }
 #: The same without mathtext, for texts that change on every slider move: a changed
-#: mathtext string is parsed again (about 6 ms a time here), Unicode text is not.
+#: mathtext string is parsed again (11 ms a label on a slow 2-core machine), Unicode text is not.
 PARAMETER_TEXT = {
     "static_margin": "static margin",
     "Cl_beta": "C\u2097\u1d66",  # C, subscript l, subscript beta
