@@ -273,8 +273,12 @@ class Page:
             time.sleep(0.05)
 
     def run_all(self) -> None:
-        self.page.get_by_role("menuitem", name="Run", exact=True).click()
-        self.page.get_by_role("menuitem", name="Run All Cells", exact=True).click()
+        page = self.page
+        page.get_by_role("menuitem", name="Run", exact=True).click()
+        # JupyterLab 4.7 gives the commands of the Run menu the role menuitemcheckbox
+        item = page.get_by_role("menuitem", name="Run All Cells", exact=True).or_(
+            page.get_by_role("menuitemcheckbox", name="Run All Cells", exact=True))
+        item.click()
 
     def kernel_controls(self, wait: bool = True):
         """{model id: [control name, repr(value)]} from the kernel (see KERNEL_CONTROLS).
