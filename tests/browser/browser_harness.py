@@ -49,13 +49,19 @@ class Report:
         self.explorers: list[dict] = []
         self.skipped: str | None = None
         self.ran = False
+        self.finished: float | None = None
 
     def start(self) -> None:
         self.ran = True
         self.started = time.monotonic()
+        self.finished = None
+
+    def stop(self) -> None:
+        """The browser part is over (its fixtures are torn down with the module)."""
+        self.finished = time.monotonic()
 
     def elapsed(self) -> float:
-        return time.monotonic() - self.started
+        return (self.finished or time.monotonic()) - self.started
 
     def lines(self) -> list[str]:
         if self.skipped:

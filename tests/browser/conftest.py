@@ -64,7 +64,7 @@ def chromium_path() -> str:
     return path
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def lab_root(tmp_path_factory) -> Path:
     """A temporary copy of notebooks/ (running notebooks never touches the committed ones)."""
     root = tmp_path_factory.mktemp("lab") / "notebooks"
@@ -112,7 +112,7 @@ class Watchdog:
 WATCHDOG = Watchdog()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def lab(chromium_path, lab_root, tmp_path_factory):
     """A running JupyterLab server; stopped by pid (process group) at the end, pass or fail."""
     REPORT.start()
@@ -127,6 +127,7 @@ def lab(chromium_path, lab_root, tmp_path_factory):
     finally:
         server.stop()
         WATCHDOG.cancel()
+        REPORT.stop()
         left = server.left_behind
         assert not left, f"processes left behind by the Lab server: {left}"
 
@@ -154,7 +155,7 @@ def _kill_pids(pids: list[int]) -> None:
             pass
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def browser_context(chromium_path, lab, tmp_path_factory):
     """Headless Chromium with a fresh user-data dir; closed at the end, pass or fail."""
     from playwright.sync_api import sync_playwright
