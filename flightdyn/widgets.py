@@ -39,6 +39,7 @@ job), an Image's value is widget state only.
 
 from __future__ import annotations
 
+import abc
 import html
 import itertools
 import math
@@ -336,7 +337,7 @@ def _condition_options(ac: Aircraft):
 
 # -- the common explorer ----------------------------------------------------------------
 
-class Explorer:
+class Explorer(abc.ABC):
     """Common behaviour: controls, figure, redraw by blitting, display, summary.
 
     Subclasses build their controls and plots, and implement ``compute()`` (physics by
@@ -461,12 +462,13 @@ class Explorer:
         self.update()
 
     # -- updating
+    @abc.abstractmethod
     def compute(self) -> dict:
         """The physics for the current control values (no drawing)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def _apply(self, state: dict) -> None:
-        raise NotImplementedError
+        """Put a computed state into the existing artists (no drawing)."""
 
     def update(self, full: bool = False) -> None:
         """Recompute for the current control values and redraw the same artists."""
