@@ -13,7 +13,7 @@ variable ``FLIGHTDYN_BROWSER_NOTEBOOKS``, comma-separated, relative to the repo)
    (``flightdyn-control-<name>``) moves with ArrowRight on its focused handle and takes a
    value typed into its readout; every dropdown takes its next option; each must change
    the readout and the figure's pixels;
-5. keypress -> changed pixels, median of 5 moves per explorer, is reported (goal 100 ms,
+5. keypress -> changed pixels, median of 3 moves per explorer, is reported (goal 100 ms,
    failure above 1000 ms);
 6. screenshots before/after go to ``test-artifacts/browser/``; with
    ``FLIGHTDYN_UPDATE_SCREENSHOTS=1`` one small PNG per explorer is rewritten in
@@ -45,7 +45,7 @@ from browser_harness import (
     SCREENSHOTS,
 )
 
-LATENCY_MOVES = 5
+LATENCY_MOVES = 3  # median of 3: each move costs 1-2 s of a 180 s budget on a slow machine
 FIGURE_TIMEOUT_S = 10.0  # a figure not drawn (canvas >= 50 x 50 px) by then fails
 PIXEL_TIMEOUT_S = 5.0  # a move whose figure has not changed by then fails
 UPDATE_SCREENSHOTS = os.environ.get("FLIGHTDYN_UPDATE_SCREENSHOTS", "") not in ("", "0")
