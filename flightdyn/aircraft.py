@@ -1,6 +1,9 @@
 """Aircraft data: loading, validation and flight conditions.
 
-An aircraft is one TOML file in ``data/`` (schema: ``data/README.md``). Loading
+An aircraft is one TOML file. The package ships its own in ``flightdyn/data/``
+(schema: ``flightdyn/data/README.md``), read with :mod:`importlib.resources`; an
+instructor's own files are found by name in the folder(s) named by the environment
+variable ``FLIGHTDYN_DATA_DIR`` or passed as ``path=``, or by their file path. Loading
 validates every field and raises one :class:`~flightdyn.errors.DataError` naming the
 file, the condition and the field; nothing is silently defaulted.
 """
@@ -14,6 +17,7 @@ import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from dataclasses import replace as _dc_replace
+from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
 
@@ -26,16 +30,20 @@ __all__ = [
     "LONGITUDINAL_COEFFICIENTS",
     "LATERAL_COEFFICIENTS",
     "DATA_DIR",
+    "DATA_DIR_ENV",
+    "data_dirs",
     "Aircraft",
     "FlightCondition",
     "available_aircraft",
     "load_aircraft",
 ]
 
-#: Folder searched for aircraft data files by name: the project's ``data/``, or the
-#: folder named by the environment variable ``FLIGHTDYN_DATA_DIR`` (read at import).
-DATA_DIR = Path(os.environ.get("FLIGHTDYN_DATA_DIR")
-                or Path(__file__).resolve().parent.parent / "data")
+#: The aircraft data shipped inside the package (``flightdyn/data/``, declared as package
+#: data), as :func:`importlib.resources.files` gives it.
+DATA_DIR = resources.files(__package__) / "data"
+#: Environment variable naming an instructor's folder(s) of aircraft files
+#: (several separated by ``os.pathsep``); read at every call, not at import.
+DATA_DIR_ENV = "FLIGHTDYN_DATA_DIR"
 
 #: Longitudinal coefficients (Table 5.3), per radian / per unit rate / per Mach.
 LONGITUDINAL_COEFFICIENTS = (
@@ -278,33 +286,96 @@ class Aircraft:
         return len(self.conditions)
 
 
-def available_aircraft() -> tuple[str, ...]:
-    """Names of the aircraft files in ``data/`` (without ``.toml``)."""
-    return tuple(sorted(p.stem for p in DATA_DIR.glob("*.toml")))
+def data_dirs(path: str | Path | None = None) -> tuple:
+    """Folders searched for aircraft files by name, first match first.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        An instructor's folder of aircraft files, searched first.
+
+    Returns
+    -------
+    tuple
+        ``path`` (if given), then each folder in the environment variable
+        ``FLIGHTDYN_DATA_DIR`` (separated by ``os.pathsep``, read at this call), then
+        the package's own :data:`DATA_DIR`. A name found in an earlier folder shadows
+        the same name in a later one.
+    """
+    dirs: list = [Path(path)] if path is not None else []
+    dirs += [Path(p) for p in os.environ.get(DATA_DIR_ENV, "").split(os.pathsep) if p]
+    return (*dirs, DATA_DIR)
 
 
-def _resolve(name_or_path: str | Path) -> Path:
-    path = Path(name_or_path)
-    if path.suffix == ".toml" or path.parent != Path("."):
-        if not path.is_file():
-            raise DataError(f"{path}: no such aircraft data file")
-        return path
-    candidate = DATA_DIR / f"{name_or_path}.toml"
-    if not candidate.is_file():
+def _is_aircraft_file(entry) -> bool:
+    # a data folder may also hold other tables (e.g. flying-qualities limits): an aircraft
+    # file is a .toml file with an [aircraft] table (an unreadable one is listed, so that
+    # loading it reports what is wrong)
+    if not (entry.name.endswith(".toml") and entry.is_file()):
+        return False
+    try:
+        return "aircraft" in tomllib.loads(entry.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError):
+        return True
+
+
+def _aircraft_files(path: str | Path | None) -> dict:
+    # name -> file (a Path, or a Traversable inside the package), first folder wins
+    found: dict = {}
+    for folder in data_dirs(path):
+        if not folder.is_dir():
+            continue
+        for entry in sorted(folder.iterdir(), key=lambda e: e.name):
+            stem = entry.name[: -len(".toml")]
+            if stem not in found and _is_aircraft_file(entry):
+                found[stem] = entry
+    return found
+
+
+def available_aircraft(path: str | Path | None = None) -> tuple[str, ...]:
+    """Names of the aircraft that :func:`load_aircraft` finds by name (without ``.toml``).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        An instructor's folder of aircraft files, listed with the folders of
+        ``FLIGHTDYN_DATA_DIR`` and the package's own data (see :func:`data_dirs`).
+
+    Returns
+    -------
+    tuple of str
+        Sorted names: the package's own (``"b747"``) and the instructor's.
+    """
+    return tuple(sorted(_aircraft_files(path)))
+
+
+def _resolve(name_or_path: str | Path, path: str | Path | None):
+    given = Path(name_or_path)
+    if given.suffix == ".toml" or given.parent != Path("."):
+        if not given.is_file():
+            raise DataError(f"{given}: no such aircraft data file")
+        return given
+    files = _aircraft_files(path)
+    if str(name_or_path) not in files:
+        where = ", ".join(str(d) for d in data_dirs(path))
         raise DataError(
-            f"unknown aircraft {str(name_or_path)!r}; available in {DATA_DIR}: "
-            + (", ".join(available_aircraft()) or "none")
+            f"unknown aircraft {str(name_or_path)!r}; available in {where}: "
+            + (", ".join(sorted(files)) or "none")
         )
-    return candidate
+    return files[str(name_or_path)]
 
 
-def load_aircraft(name_or_path: str | Path) -> Aircraft:
+def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> Aircraft:
     """Load and validate an aircraft data file.
 
     Parameters
     ----------
     name_or_path : str or Path
-        A name in ``data/`` (``"b747"``) or the path of a TOML file.
+        A name (``"b747"``), looked up in ``path``, then in the folders of the
+        environment variable ``FLIGHTDYN_DATA_DIR``, then in the package's own data
+        (:func:`data_dirs`); or the path of a TOML file.
+    path : str or Path, optional
+        An instructor's folder of aircraft files, searched first.
 
     Returns
     -------
@@ -322,11 +393,12 @@ def load_aircraft(name_or_path: str | Path) -> Aircraft:
     UserWarning
         If a tabulated C_L disagrees with the trim value W/(Q S) by more than 1 %.
     """
-    path = _resolve(name_or_path)
-    src = str(path)
+    file = _resolve(name_or_path, path)
+    src = str(file)
     try:
-        with open(path, "rb") as fh:
-            doc = tomllib.load(fh)
+        doc = tomllib.loads(file.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise DataError(f"{src}: not a UTF-8 text file ({exc})") from None
     except tomllib.TOMLDecodeError as exc:
         raise DataError(f"{src}: not valid TOML ({exc})") from None
 
