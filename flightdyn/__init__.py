@@ -37,7 +37,7 @@ from .atmosphere import G0, Atmosphere, atmosphere
 from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
 from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
-from .modes import (
+from .modal import (
     Mode,
     characteristic_polynomial,
     cycles_to_damp,

@@ -16,7 +16,7 @@ import numpy as np
 
 from .derivatives import dimensional_derivatives
 from .errors import InputError
-from .modes import Mode, mode_from_eigenvalue, modes
+from .modal import Mode, mode_from_eigenvalue, modes
 from .statespace import lateral, longitudinal
 
 __all__ = [

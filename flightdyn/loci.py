@@ -30,7 +30,7 @@ from scipy.optimize import brentq
 from ._checks import readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
-from .modes import modes
+from .modal import modes
 from .statespace import (
     StateSpace,
     lateral,

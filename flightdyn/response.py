@@ -41,7 +41,7 @@ import scipy.linalg
 
 from ._checks import number, readonly
 from .errors import InputError
-from .modes import NEUTRAL_TOL, Mode, modes
+from .modal import NEUTRAL_TOL, Mode, modes
 from .statespace import StateSpace, as_state_space
 
 __all__ = [

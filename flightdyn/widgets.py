@@ -53,7 +53,7 @@ from . import _png, loci, phasors, plotting, response
 from ._checks import number
 from .aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from .errors import DataError, InputError
-from .modes import damping_case, modes, second_order_roots
+from .modal import damping_case, modes, second_order_roots
 from .report import format_mode_table, format_roots, mode_table_html
 from .statespace import lateral, longitudinal, spring_mass_damper
 
