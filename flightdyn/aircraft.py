@@ -71,6 +71,9 @@ _CONDITION_FIELDS = {
     "Ixz": "[slug ft^2]",
 }
 _POSITIVE = ("W", "Iy", "Ix", "Iz", "mach")
+#: MIL-F-8785C aircraft classes and flight-phase categories (optional data-file fields).
+_CLASSES = ("I", "II", "III", "IV")
+_CATEGORIES = ("A", "B", "C")
 # Table 5.3 prints C_L to three significant figures; the trim value W/(QS) must agree.
 _CL_TOLERANCE = 0.01  # relative
 
@@ -119,6 +122,14 @@ class FlightCondition:
         C_L as printed in the data file [-].
     source : str
         Path of the data file this condition came from.
+    aircraft_class : str
+        MIL-F-8785C aircraft class ("I" .. "IV"; "III": large, heavy) from the data
+        file's ``[aircraft] class``, or "" if not given.
+    category : str
+        MIL-F-8785C flight-phase category ("A", "B" or "C") from the condition's
+        ``category`` field, or "" if not given.
+    category_reason : str
+        Why that category (free text from the data file).
     """
 
     aircraft: str
@@ -139,6 +150,9 @@ class FlightCondition:
     CL_table: float
     source: str = ""
     theta0: float = field(default=0.0)
+    aircraft_class: str = ""
+    category: str = ""
+    category_reason: str = ""
 
     # -- derived flight state -------------------------------------------------
     @property
@@ -263,11 +277,14 @@ class Aircraft:
         Path of the data file.
     conditions : Mapping[str, FlightCondition]
         Flight conditions by label, in file order.
+    aircraft_class : str
+        MIL-F-8785C aircraft class ("I" .. "IV"), or "" if the file gives none.
     """
 
     name: str
     source: str
     conditions: Mapping[str, FlightCondition]
+    aircraft_class: str = ""
 
     def condition(self, number: int | str) -> FlightCondition:
         """The flight condition with this label (``2`` or ``"2"``)."""
@@ -411,10 +428,14 @@ def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> A
 
     _reject_unknown(doc, {"aircraft", "geometry", "conditions"}, src)
     meta = table(doc, "aircraft", src)
-    _reject_unknown(meta, {"name", "source"}, f"{src}: [aircraft]")
+    _reject_unknown(meta, {"name", "source", "class"}, f"{src}: [aircraft]")
     name = meta.get("name")
     if not isinstance(name, str) or not name:
         raise DataError(f"{src}: [aircraft]: field 'name' must be a non-empty string")
+    aircraft_class = meta.get("class", "")
+    if aircraft_class not in ("", *_CLASSES):
+        raise DataError(f"{src}: [aircraft]: field 'class' must be one of "
+                        f"{', '.join(_CLASSES)} (MIL-F-8785C), got {aircraft_class!r}")
     geometry = table(doc, "geometry", src)
     _reject_unknown(geometry, set(_GEOMETRY), f"{src}: [geometry]")
     geo = {}
@@ -433,7 +454,15 @@ def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> A
         where = f"{src}: condition {label}"
         if not isinstance(raw, dict):
             raise DataError(f"{where}: must be a table")
-        _reject_unknown(raw, set(_CONDITION_FIELDS) | {"coefficients"}, where)
+        _reject_unknown(raw, set(_CONDITION_FIELDS) | {"coefficients", "category",
+                                                       "category_reason"}, where)
+        category = raw.get("category", "")
+        if category not in ("", *_CATEGORIES):
+            raise DataError(f"{where}: field 'category' must be one of "
+                            f"{', '.join(_CATEGORIES)} (MIL-F-8785C), got {category!r}")
+        reason = raw.get("category_reason", "")
+        if not isinstance(reason, str):
+            raise DataError(f"{where}: field 'category_reason' must be a string")
         values = {}
         for key, unit in _CONDITION_FIELDS.items():
             if key not in raw:
@@ -453,7 +482,8 @@ def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> A
             coeffs[key] = _number(coeffs_raw[key], f"{where}: coefficient {key!r}")
         fc = FlightCondition(
             aircraft=name, number=str(label), coefficients=MappingProxyType(coeffs),
-            CL_table=coeffs["CL"], source=src, **values, **geo,
+            CL_table=coeffs["CL"], source=src, aircraft_class=aircraft_class,
+            category=category, category_reason=reason, **values, **geo,
         )
         _check_physical(fc)
         trim = fc.W / (fc.Q * fc.S)  # level-flight trim lift coefficient
@@ -465,7 +495,8 @@ def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> A
             )
         coeffs["CL"] = trim
         loaded[str(label)] = fc
-    return Aircraft(name=name, source=src, conditions=MappingProxyType(loaded))
+    return Aircraft(name=name, source=src, conditions=MappingProxyType(loaded),
+                    aircraft_class=aircraft_class)
 
 
 def _reject_unknown(table: dict, allowed: set, where: str) -> None:
