@@ -11,8 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 from .aircraft import FlightCondition
+from .errors import InputError
 
-__all__ = ["Derivatives", "dimensional_derivatives", "DERIVATIVE_UNITS"]
+__all__ = ["Derivatives", "dimensional_derivatives", "DERIVATIVE_UNITS", "as_derivatives"]
 
 #: Units of each dimensional derivative, as in the notes (ft, s, rad).
 DERIVATIVE_UNITS = {
@@ -94,6 +95,8 @@ def dimensional_derivatives(fc: FlightCondition) -> Derivatives:
     """
     from .atmosphere import G0
 
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
     c = fc.coefficients
     u0, M, Q, S, cbar, b, m = fc.u0, fc.mach, fc.Q, fc.S, fc.cbar, fc.b, fc.mass
     Iy, Ix, Iz = fc.Iy, fc.Ix, fc.Iz
@@ -141,3 +144,21 @@ def dimensional_derivatives(fc: FlightCondition) -> Derivatives:
         i_x=fc.Ixz / fc.Ix,  # Eq. (5.83)
         i_z=fc.Ixz / fc.Iz,  # Eq. (5.83)
     )
+
+
+def as_derivatives(fc_or_d, name: str = "fc") -> Derivatives:
+    """Derivatives from a FlightCondition (Tables 5.1, 5.2) or Derivatives as given.
+
+    The one "FlightCondition or Derivatives" coercion of flightdyn.
+
+    Raises
+    ------
+    InputError
+        Naming ``name`` if it is neither.
+    """
+    if isinstance(fc_or_d, Derivatives):
+        return fc_or_d
+    if isinstance(fc_or_d, FlightCondition):
+        return dimensional_derivatives(fc_or_d)
+    raise InputError(f"{name}: expected a FlightCondition or Derivatives, got "
+                     f"{type(fc_or_d).__name__}")

@@ -6,6 +6,14 @@ and cycles to half amplitude (5.27).
 
 Naming rule (documented in :func:`modes`): modes are named from time-scale
 separation (root magnitudes) and eigenvector content, never from list position.
+Along a parameter sweep the names are carried by :mod:`flightdyn.loci` instead (named
+once at the start, then tracked).
+
+One classifier (:func:`classify_roots`) decides for every module whether a root is
+one of a complex pair and whether it is stable, neutral or unstable. Both tests are
+relative to the spectral radius rho = max |lambda| of the plant, so they do not
+depend on the units of the states: the dimensional plant and its scaled form
+(Eqs. 5.59, 5.100), which have the same eigenvalues, get the same answer.
 """
 
 from __future__ import annotations
@@ -32,13 +40,59 @@ __all__ = [
     "damping_case",
     "LN2",
     "NEUTRAL_TOL",
+    "PAIR_RTOL",
+    "classify_roots",
+    "mode_roots",
+    "unstable_modes",
+    "neutral_modes",
+    "find_mode",
+    "mode_vector",
 ]
 
 LN2 = math.log(2.0)
 
-#: |Re(lambda)| below NEUTRAL_TOL * max(1, max|lambda|) is round-off: the root is neutral
-#: (Re = 0, neither a time to half nor to double amplitude).
+#: |Re(lambda)| at or below NEUTRAL_TOL * rho (rho = max |lambda| of the plant) is
+#: round-off: the root is neutral (Re = 0, neither a time to half nor to double amplitude).
 NEUTRAL_TOL = 1e-9
+#: |Im(lambda)| at or below PAIR_RTOL * rho is round-off: the root is real. The
+#: eigenvalues of a (nearly) defective plant, at a coalescence on the real axis, carry
+#: about sqrt(eps) rho ~ 1.5e-8 rho of noise.
+PAIR_RTOL = 1e-7
+
+
+def classify_roots(eigenvalues, scale=None) -> tuple[np.ndarray, np.ndarray]:
+    """The one test of "complex", "stable", "neutral" and "unstable" used by flightdyn.
+
+    Parameters
+    ----------
+    eigenvalues : array_like (..., n), complex
+        Roots of one plant [1/s] (or a stack of plants along the leading axes).
+    scale : float or array_like (...,), optional
+        The plant's root scale rho [1/s]; default max |lambda| over the last axis
+        (the spectral radius, the same for the dimensional and the scaled plant).
+
+    Returns
+    -------
+    pair : ndarray (..., n), bool
+        True for a root of a complex-conjugate pair: |Im lambda| > PAIR_RTOL rho.
+    sign : ndarray (..., n), int
+        -1 stable (Re lambda < -NEUTRAL_TOL rho), 0 neutral, +1 unstable
+        (Re lambda > NEUTRAL_TOL rho).
+    """
+    try:
+        lam = np.asarray(eigenvalues, dtype=complex)
+    except (TypeError, ValueError):
+        raise InputError("eigenvalues: expected an array of complex numbers") from None
+    if lam.ndim == 0:
+        lam = lam.reshape(1)
+    if scale is None:
+        rho = np.max(np.abs(lam), axis=-1, keepdims=True) if lam.size else np.zeros(1)
+    else:
+        rho = np.asarray(scale, dtype=float)[..., None]
+    pair = np.abs(lam.imag) > PAIR_RTOL * rho
+    sign = np.where(lam.real > NEUTRAL_TOL * rho, 1,
+                    np.where(lam.real < -NEUTRAL_TOL * rho, -1, 0))
+    return pair, sign
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,8 +140,18 @@ class Mode:
 
     @property
     def stable(self) -> bool:
-        """True if Re(lambda) < 0."""
+        """True if Re(lambda) < 0 (:func:`modes` sets Re = 0 for a neutral root)."""
         return self.eigenvalue.real < 0
+
+    @property
+    def unstable(self) -> bool:
+        """True if Re(lambda) > 0."""
+        return self.eigenvalue.real > 0
+
+    @property
+    def neutral(self) -> bool:
+        """True if Re(lambda) = 0 (within :data:`NEUTRAL_TOL` for :func:`modes`)."""
+        return self.eigenvalue.real == 0
 
     @property
     def time_constant(self) -> float | None:
@@ -171,21 +235,51 @@ def eigen(system) -> tuple[np.ndarray, np.ndarray]:
     return np.linalg.eig(A)
 
 
-def _imag_tol(A: np.ndarray) -> float:
-    # eigenvalues of a (nearly) defective matrix carry ~sqrt(eps |A|) of noise
-    return 1e-7 * max(1.0, float(np.max(np.abs(A))))
+def mode_roots(modes) -> tuple[np.ndarray, tuple[str, ...]]:
+    """Every root of a sequence of modes, and the name of the mode of each.
+
+    Parameters
+    ----------
+    modes : sequence of Mode
+
+    Returns
+    -------
+    roots : ndarray (n,), complex
+        A pair as (lambda, conj(lambda)), a real root once [1/s].
+    names : tuple of str
+        ``names[k]`` is the name of the mode ``roots[k]`` belongs to.
+    """
+    roots, names = [], []
+    for m in modes:
+        if not isinstance(m, Mode):
+            raise InputError(f"modes: expected Mode values, got {type(m).__name__}")
+        for r in m.roots:
+            roots.append(complex(r))
+            names.append(m.name)
+    return np.array(roots, dtype=complex), tuple(names)
+
+
+def unstable_modes(modes) -> tuple[Mode, ...]:
+    """The modes with Re(lambda) > 0 (by :func:`classify_roots` for :func:`modes`)."""
+    return tuple(m for m in modes if m.unstable)
+
+
+def neutral_modes(modes) -> tuple[Mode, ...]:
+    """The modes with Re(lambda) = 0 (within :data:`NEUTRAL_TOL` for :func:`modes`)."""
+    return tuple(m for m in modes if m.neutral)
 
 
 def _split_roots(A: np.ndarray):
     """Pair the eigenvalues: returns [(lambda, vector, is_pair)], Im(lambda) >= 0."""
     lam, vec = np.linalg.eig(A)
-    tol = _imag_tol(A)
+    pair, _ = classify_roots(lam)
     out = []
     for i, li in enumerate(lam):
-        if li.imag > tol:
-            out.append((complex(li), vec[:, i], True))
-        elif li.imag >= -tol:
-            out.append((complex(li.real, 0.0), vec[:, i].real if abs(li.imag) <= tol and
+        if pair[i]:
+            if li.imag > 0:
+                out.append((complex(li), vec[:, i], True))
+        else:
+            out.append((complex(li.real, 0.0), vec[:, i].real if
                         np.allclose(vec[:, i].imag, 0) else vec[:, i], False))
     n_pairs = sum(1 for _, _, p in out if p)
     if 2 * n_pairs + sum(1 for _, _, p in out if not p) != len(lam):
@@ -232,7 +326,7 @@ def modes(system) -> tuple[Mode, ...]:
     else:
         named = [("oscillatory" if p else "real", lam, v) for lam, v, p in roots]
         named.sort(key=lambda t: -abs(t[1]))
-    tol = NEUTRAL_TOL * max(1.0, max(abs(lam) for _, lam, _ in named))
+    tol = NEUTRAL_TOL * max(abs(lam) for _, lam, _ in named)  # as classify_roots
     return tuple(mode_from_eigenvalue(lam, v, name, tol) for name, lam, v in named)
 
 
@@ -304,6 +398,64 @@ def _name_lateral(roots, sys: StateSpace):
     out = [(names[k], lam, v) for k, (lam, v, _) in enumerate(roots)]
     out.sort(key=lambda t: (_LAT_ORDER.index(t[0]), -abs(t[1])))
     return out
+
+
+def find_mode(system, mode) -> Mode:
+    """A Mode of this plant: ``mode`` itself if it is a Mode, else the first of that name.
+
+    Raises
+    ------
+    InputError
+        A name the plant has no mode of, or neither a Mode nor a string.
+    """
+    sys = as_state_space(system)
+    if isinstance(mode, Mode):
+        return mode
+    if isinstance(mode, str):
+        ms = modes(sys)
+        for m in ms:
+            if m.name == mode:
+                return m
+        raise InputError(f"mode: {mode!r} is not a mode of this system; "
+                         f"it has {[m.name for m in ms]}")
+    raise InputError(f"mode: expected a Mode or a mode name, got {type(mode).__name__}")
+
+
+def mode_vector(system, mode) -> tuple[Mode, np.ndarray]:
+    """The mode and its eigenvector (Eq. 5.33) in this system's states, Im(lambda) >= 0.
+
+    The eigenvector is recomputed from ``system.A`` (so a Mode of the dimensional
+    plant may be used with the scaled one) and scaled so its largest component is 1.
+
+    Parameters
+    ----------
+    system : StateSpace or array_like (n, n)
+    mode : Mode or str
+        A Mode (of this plant in either units) or a mode name.
+
+    Returns
+    -------
+    mode : Mode
+    vector : ndarray (n,), complex
+        The eigenvector in the plant's states; real for a real root.
+    """
+    sys = as_state_space(system)
+    m = find_mode(sys, mode)
+    lam, vec = np.linalg.eig(sys.A)
+    target = complex(m.eigenvalue)
+    dist = np.abs(lam - target)
+    i = int(np.argmin(dist))
+    if dist[i] > 1e-6 * max(1.0, abs(target)):
+        raise InputError(f"mode: {m!r} is not a mode of this system (nearest eigenvalue "
+                         f"{complex(lam[i]):.5g})")
+    v = vec[:, i]
+    if abs(lam[i].imag) <= 1e-12 * max(1.0, abs(lam[i])):
+        v = v.real.astype(complex)
+    k = int(np.argmax(np.abs(v)))
+    v = v / v[k]
+    v[k] = 1.0
+    return m, v
+
 
 
 # -- second-order helpers (Section 5.1.1) ---------------------------------------

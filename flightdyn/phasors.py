@@ -18,8 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .response import _mode_vector, _system
-from .statespace import StateSpace
+from .modal import mode_vector
+from .statespace import STATE_ALIASES, StateSpace, as_state_space, state_conversion
 
 __all__ = ["Phasor", "phasor", "lag_deg"]
 
@@ -61,9 +61,13 @@ class Phasor:
     reference: str
 
     def index(self, state: str) -> int:
-        """Index of a state by name ('alpha'/'w', 'beta'/'v', 'u/u0'/'u' all accepted)."""
-        aliases = {"w": "alpha", "v": "beta", "u": "u/u0"}
-        for candidate in (state, aliases.get(state)):
+        """Index of a state by name ('alpha'/'w', 'beta'/'v', 'u/u0'/'u' all accepted:
+        the two forms of a state differ by the positive factor u0, so they have the
+        same phase; :data:`flightdyn.STATE_ALIASES`)."""
+        inverse = {v: k for k, v in STATE_ALIASES.items()}
+        if not isinstance(state, str):
+            raise InputError(f"state: expected a state name, got {state!r}")
+        for candidate in (state, inverse.get(state)):
             if candidate in self.states:
                 return self.states.index(candidate)
         raise InputError(f"state: {state!r} is not one of {self.states}")
@@ -100,18 +104,19 @@ def phasor(system, mode, reference: str | None = None) -> Phasor:
     InputError
         Unknown mode or state, or a reference state with no component in the mode.
     """
-    sys = _system(system)
+    sys = as_state_space(system)
     scaled, D = _scaled(sys)
-    m, v = _mode_vector(sys, mode)
+    m, v = mode_vector(sys, mode)
     v = D * v  # x_scaled = scale * x (Eqs. 5.59, 5.100)
     v = v / np.max(np.abs(v))
     if reference is None:
         reference = _DEFAULT_REFERENCE.get(sys.axis)
-        k = int(np.argmax(np.abs(v))) if reference is None else scaled.state_index(reference)
+        k = (int(np.argmax(np.abs(v))) if reference is None
+             else state_conversion(scaled.states, reference, scaled.u0)[0])
     else:
         if not isinstance(reference, str):
             raise InputError(f"reference: expected a state name, got {reference!r}")
-        k = scaled.state_index(reference)
+        k = state_conversion(scaled.states, reference, scaled.u0)[0]  # same phase
     if abs(v[k]) < 1e-12:
         raise InputError(f"reference: state {scaled.states[k]!r} has no component in the "
                          f"{m.name} mode, so it cannot set the phase")

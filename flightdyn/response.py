@@ -41,8 +41,8 @@ import scipy.linalg
 
 from ._checks import number, readonly
 from .errors import InputError
-from .modal import NEUTRAL_TOL, Mode, modes
-from .statespace import StateSpace, as_state_space
+from .modal import NEUTRAL_TOL, mode_vector, modes, neutral_modes, unstable_modes
+from .statespace import StateSpace, as_state_space, state_conversion
 
 __all__ = [
     "Response",
@@ -61,8 +61,8 @@ __all__ = [
     "NEUTRAL_TOL",
 ]
 
-# NEUTRAL_TOL (from modes.py): |Re(lambda)| below NEUTRAL_TOL * max(1, max|lambda|) is
-# neutral, not unstable (a root at 1e-15 from rounding would otherwise "double" in 1e15 s).
+# NEUTRAL_TOL is re-exported from flightdyn.modal (which classifies every root, see
+# flightdyn.modal.classify_roots): a root at 1e-15 is neutral, it does not "double" in 1e15 s.
 #: cond(Q) above this and the modal expansion (5.34) would keep fewer than ~8 digits.
 _COND_MAX = 1e8
 #: a grid with |t_k - t_0 - k dt| below this fraction of dt, and ||A||_1 times it below
@@ -78,20 +78,7 @@ _NEAR_CRITICAL = 1e-3
 # -- argument checking ------------------------------------------------------------
 
 def _system(system) -> StateSpace:
-    """A StateSpace from a StateSpace or a plain square matrix, or InputError."""
-    if isinstance(system, StateSpace):
-        return system
-    try:
-        A = np.asarray(system, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(
-            f"system: expected a StateSpace or a square matrix A, got {type(system).__name__}"
-        ) from None
-    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
-        raise InputError(f"system: expected a non-empty square matrix A, got shape {A.shape}")
-    if not np.all(np.isfinite(A)):
-        raise InputError("system: the matrix A contains a non-finite entry")
-    return as_state_space(A)
+    return as_state_space(system, "system")
 
 
 def _grid(t, name: str = "t") -> np.ndarray:
@@ -273,14 +260,11 @@ def free_response(system, x0, t) -> np.ndarray:
 # -- stability flag -----------------------------------------------------------------
 
 def _stability(sys: StateSpace) -> tuple[bool, tuple[str, ...], str]:
-    ms = modes(sys)
-    lam_max = max((abs(m.eigenvalue) for m in ms), default=0.0)
-    tol = NEUTRAL_TOL * max(1.0, lam_max)
-    unstable = [m for m in ms if m.eigenvalue.real > tol]
-    neutral = [m for m in ms if abs(m.eigenvalue.real) <= tol]
+    ms = modes(sys)  # roots classified by flightdyn.modal.classify_roots
+    unstable, neutral = unstable_modes(ms), neutral_modes(ms)
     if unstable:
-        parts = [f"{m.name} (time to double {math.log(2.0) / m.eigenvalue.real:.3g} s)"
-                 for m in unstable]  # t_2 = ln 2 / xi, cf. Eq. (5.26)
+        parts = [f"{m.name} (time to double {m.t_double:.3g} s)"  # t_2 = ln 2 / xi, Eq. (5.26)
+                 for m in unstable]
         return False, tuple(m.name for m in unstable), "unstable: " + "; ".join(parts)
     if neutral:
         return True, (), "neutrally stable: " + ", ".join(m.name for m in neutral)
@@ -309,12 +293,17 @@ class Response:
     inputs : tuple of str
         Input names, e.g. ('delta_e', 'delta_T').
     stable : bool
-        False if any eigenvalue has Re(lambda) > 0 (beyond ``NEUTRAL_TOL``).
+        False if any mode is unstable (Re(lambda) > NEUTRAL_TOL rho, by
+        :func:`flightdyn.modal.classify_roots`); a neutral mode does not make the
+        plant unstable (``message`` names it).
     unstable_modes : tuple of str
         Names of the unstable modes (as in ``flightdyn.modes``).
     message : str
         'stable', 'neutrally stable: <mode>', or
         'unstable: <mode> (time to double X s)'.
+    u0 : float or None
+        Trim speed [ft/s] of an aircraft plant, so that :meth:`state` can convert
+        between w and alpha = w/u0, v and beta = v/u0, u and u/u0.
     """
 
     t: np.ndarray
@@ -326,15 +315,18 @@ class Response:
     stable: bool
     unstable_modes: tuple[str, ...]
     message: str
+    u0: float | None = None
 
     def state(self, name: str) -> np.ndarray:
-        """Time history of one state, by name (aliases 'alpha'/'w', 'beta'/'v', 'u/u0'/'u')."""
-        aliases = {"alpha": "w", "beta": "v", "u/u0": "u"}
-        inverse = {v: k for k, v in aliases.items()}
-        for candidate in (name, aliases.get(name), inverse.get(name)):
-            if candidate in self.states:
-                return self.x[:, self.states.index(candidate)]
-        raise InputError(f"state: {name!r} is not one of {self.states}")
+        """Time history of one state, by name, in that state's own units.
+
+        The other form of a velocity state is converted (Eqs. 5.59, 5.100): on a
+        dimensional response 'alpha' is w/u0 [rad], 'beta' v/u0 [rad], 'u/u0' u/u0
+        [-]; on a scaled one 'w' is u0 alpha [ft/s], 'v' u0 beta, 'u' u0 (u/u0).
+        See :func:`flightdyn.state_conversion`.
+        """
+        k, factor = state_conversion(self.states, name, self.u0)
+        return readonly(factor * self.x[:, k], copy=False) if factor != 1.0 else self.x[:, k]
 
 
 def _input_matrix(sys: StateSpace, t: np.ndarray, inputs) -> np.ndarray:
@@ -462,7 +454,7 @@ def simulate(system, t, x0=None, u=None) -> Response:
     stable, unstable, message = _stability(sys)
     U = None if U is None else readonly(U, copy=False)
     return Response(readonly(t), readonly(X, copy=False), sys.states, sys.state_units, U,
-                    sys.inputs, stable, unstable, message)
+                    sys.inputs, stable, unstable, message, sys.u0)
 
 
 def forced_response(system, t, inputs, x0=None) -> Response:
@@ -637,42 +629,6 @@ def modal_expansion(system, x0, t) -> ModalExpansion:
 
 # -- initial conditions (Figs. 5.4, 5.6, 5.8, 5.9) --------------------------------------
 
-def _find_mode(sys: StateSpace, mode) -> Mode:
-    if isinstance(mode, Mode):
-        return mode
-    if isinstance(mode, str):
-        ms = modes(sys)
-        for m in ms:
-            if m.name == mode:
-                return m
-        raise InputError(f"mode: {mode!r} is not a mode of this system; "
-                         f"it has {[m.name for m in ms]}")
-    raise InputError(f"mode: expected a Mode or a mode name, got {type(mode).__name__}")
-
-
-def _mode_vector(sys: StateSpace, mode) -> tuple[Mode, np.ndarray]:
-    """The mode and its eigenvector (Eq. 5.33) in this system's states, Im(lambda) >= 0.
-
-    The eigenvector is recomputed from ``sys.A`` (so a Mode of the dimensional plant
-    may be used with the scaled one) and scaled so its largest component is 1.
-    """
-    m = _find_mode(sys, mode)
-    lam, vec = np.linalg.eig(sys.A)
-    target = complex(m.eigenvalue)
-    dist = np.abs(lam - target)
-    i = int(np.argmin(dist))
-    if dist[i] > 1e-6 * max(1.0, abs(target)):
-        raise InputError(f"mode: {m!r} is not a mode of this system (nearest eigenvalue "
-                         f"{complex(lam[i]):.5g})")
-    v = vec[:, i]
-    if abs(lam[i].imag) <= 1e-12 * max(1.0, abs(lam[i])):
-        v = v.real.astype(complex)
-    k = int(np.argmax(np.abs(v)))
-    v = v / v[k]
-    v[k] = 1.0
-    return m, v
-
-
 def mode_initial_condition(system, mode) -> np.ndarray:
     """Initial state that excites only one mode (Figs. 5.4 and 5.8).
 
@@ -699,7 +655,7 @@ def mode_initial_condition(system, mode) -> np.ndarray:
         x0 in the plant's states and units.
     """
     sys = _system(system)
-    _, v = _mode_vector(sys, mode)
+    _, v = mode_vector(sys, mode)
     return v.real.copy()  # largest component is exactly 1, |Re v_i| <= |v_i| <= 1
 
 
@@ -711,14 +667,20 @@ def unit_perturbation(system, state: str) -> np.ndarray:
     system : StateSpace
     state : str
         e.g. 'alpha' (or 'w'), 'u', 'q', 'theta', 'beta' (or 'v'), 'p', 'phi', 'r'.
-        The unit is the plant's: 1 rad of alpha in ``lon.scaled()``, but 1 ft/s of w
-        in the dimensional ``lon``.
+        One unit of the *named* state: 'alpha' is 1 rad of angle of attack on either
+        plant (w = u0 [ft/s] on the dimensional ``lon``, alpha = 1 on
+        ``lon.scaled()``, Eq. 5.59), 'w' is 1 ft/s on either; the same for 'beta' /
+        'v' (Eq. 5.100) and 'u/u0' / 'u'.
+
+    Returns
+    -------
+    ndarray (n,)
+        x0 in the plant's states and units.
     """
     sys = _system(system)
-    if not isinstance(state, str):
-        raise InputError(f"state: expected a state name, got {state!r}")
+    k, factor = state_conversion(sys.states, state, sys.u0)  # x_name = factor * x[k]
     x0 = np.zeros(sys.n)
-    x0[sys.state_index(state)] = 1.0
+    x0[k] = 1.0 / factor
     return x0
 
 

@@ -9,8 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._checks import readonly
-from .aircraft import FlightCondition
-from .derivatives import Derivatives, dimensional_derivatives
+from .derivatives import as_derivatives
 from .errors import InputError
 
 __all__ = [
@@ -21,7 +20,13 @@ __all__ = [
     "lateral_implicit",
     "spring_mass_damper",
     "as_state_space",
+    "STATE_ALIASES",
+    "state_conversion",
 ]
+
+#: Scaled state name -> dimensional state name of the same motion (Eqs. 5.59, 5.100):
+#: alpha = w/u0, beta = v/u0, u/u0 = u/u0. The one alias table of flightdyn.
+STATE_ALIASES = {"alpha": "w", "beta": "v", "u/u0": "u"}
 
 _LON_STATES = ("u", "w", "q", "theta")
 _LON_UNITS = ("ft/s", "ft/s", "rad/s", "rad")
@@ -125,13 +130,19 @@ class StateSpace:
                           self.axis, self.u0, self.exact, d)
 
     def state_index(self, name: str) -> int:
-        """Index of a state by name (either naming, e.g. 'alpha' or 'w')."""
-        aliases = {"alpha": "w", "beta": "v", "u/u0": "u"}
-        inverse = {v: k for k, v in aliases.items()}
-        for candidate in (name, aliases.get(name), inverse.get(name)):
-            if candidate in self.states:
-                return self.states.index(candidate)
-        raise InputError(f"state: {name!r} is not one of {self.states}")
+        """Index of a state of this plant by its own name.
+
+        A name of the other form of the same motion ('alpha' on the dimensional
+        plant, 'w' on the scaled one) is not the same quantity (alpha = w/u0):
+        InputError naming :func:`state_conversion`, which converts.
+        """
+        k, factor = state_conversion(self.states, name, self.u0)
+        if factor != 1.0:
+            other = "scaled()" if name in STATE_ALIASES else "the dimensional plant"
+            raise InputError(f"state: {name!r} is not a state of this plant {self.states} "
+                             f"({name} = {factor:.6g} x {self.states[k]}); use {other} or "
+                             "flightdyn.state_conversion")
+        return k
 
     def input_index(self, name: str) -> int:
         """Index of an input by name ('delta_e', 'delta_T', 'delta_r', 'delta_a')."""
@@ -139,31 +150,114 @@ class StateSpace:
             raise InputError(f"input: {name!r} is not one of {self.inputs}")
         return self.inputs.index(name)
 
+    def to_scipy(self):
+        """This plant as a ``scipy.signal.StateSpace`` with the same A and B, C = I, D = 0
+        (every state an output, in the order of ``states``)."""
+        import scipy.signal
 
-def as_state_space(system) -> StateSpace:
-    """A StateSpace from a StateSpace or a plain square matrix A."""
+        m = self.B.shape[1]
+        return scipy.signal.StateSpace(np.array(self.A), np.array(self.B).reshape(self.n, m),
+                                       np.eye(self.n), np.zeros((self.n, m)))
+
+    def to_control(self):
+        """This plant as a python-control ``StateSpace`` (C = I, D = 0) with the state,
+        input and output names (outputs = states).
+
+        Raises
+        ------
+        InputError
+            If python-control is not installed (``pip install control``): it is an
+            optional extra for interoperability, not a dependency of flightdyn.
+        """
+        try:
+            import control
+        except ImportError:
+            raise InputError("to_control(): needs the optional package python-control "
+                             "(pip install control); to_scipy() needs nothing extra") from None
+        m = self.B.shape[1]
+        return control.ss(np.array(self.A), np.array(self.B).reshape(self.n, m),
+                          np.eye(self.n), np.zeros((self.n, m)), states=list(self.states),
+                          inputs=list(self.inputs), outputs=list(self.states))
+
+
+def state_conversion(states, name, u0: float | None = None) -> tuple[int, float]:
+    """Where a named state is, and the factor to it: x_name = factor * x[index].
+
+    The one place where state names and their aliases are resolved (Eqs. 5.59,
+    5.100): on a dimensional plant ('u', 'w', 'q', 'theta') the angle 'alpha' is
+    w/u0 (factor 1/u0) and 'u/u0' is u/u0; on a scaled plant ('u/u0', 'alpha', ...)
+    'w' is u0 alpha [ft/s] (factor u0); the same for 'beta' / 'v'.
+
+    Parameters
+    ----------
+    states : sequence of str
+        The plant's state names (``system.states``).
+    name : str
+        A state name or its alias.
+    u0 : float, optional
+        Trim speed [ft/s]; needed to convert between the two forms.
+
+    Returns
+    -------
+    index : int
+    factor : float
+        1.0 for the plant's own name.
+
+    Raises
+    ------
+    InputError
+        An unknown name, or an alias that needs ``u0`` when it is not known.
+    """
+    states = tuple(states)
+    if not isinstance(name, str):
+        raise InputError(f"state: expected a state name, got {name!r}")
+    if name in states:
+        return states.index(name), 1.0
+    inverse = {v: k for k, v in STATE_ALIASES.items()}
+    if name in STATE_ALIASES and STATE_ALIASES[name] in states:
+        k, factor = states.index(STATE_ALIASES[name]), "1/u0"
+    elif name in inverse and inverse[name] in states:
+        k, factor = states.index(inverse[name]), "u0"
+    else:
+        raise InputError(f"state: {name!r} is not one of {states}")
+    if u0 is None or not u0 > 0:
+        raise InputError(f"state: {name!r} is {factor} x {states[k]!r}, but this plant has "
+                         "no trim speed u0")
+    return k, (1.0 / u0 if factor == "1/u0" else float(u0))  # Eqs. (5.59), (5.100)
+
+
+def as_state_space(system, name: str = "system") -> StateSpace:
+    """A StateSpace from a StateSpace or a plain square matrix A (generic names x1..xn).
+
+    The one coercion of a "system" argument in flightdyn.
+
+    Raises
+    ------
+    InputError
+        Naming ``name``: not a StateSpace, not a non-empty square matrix, or a
+        non-finite entry.
+    """
     if isinstance(system, StateSpace):
         return system
-    A = np.asarray(system, dtype=float) if not isinstance(system, np.ndarray) else system
-    if A.ndim != 2 or A.shape[0] != A.shape[1]:
-        raise InputError(f"A: expected a square matrix, got shape {np.shape(A)}")
+    if isinstance(system, (str, bytes)) or system is None:
+        raise InputError(f"{name}: expected a StateSpace or a square matrix A, got "
+                         f"{type(system).__name__}")
+    try:
+        A = np.asarray(system, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected a StateSpace or a square matrix A, got "
+                         f"{type(system).__name__}") from None
+    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
+        raise InputError(f"{name}: expected a non-empty square matrix A, got shape {A.shape}")
+    if not np.all(np.isfinite(A)):
+        raise InputError(f"{name}: the matrix A contains a non-finite entry")
     n = A.shape[0]
     return StateSpace(A, None, tuple(f"x{i + 1}" for i in range(n)), ("",) * n)
 
 
-def _derivs(fc_or_d) -> Derivatives:
-    if isinstance(fc_or_d, Derivatives):
-        return fc_or_d
-    if isinstance(fc_or_d, FlightCondition):
-        return dimensional_derivatives(fc_or_d)
-    raise InputError(
-        f"expected a FlightCondition or Derivatives, got {type(fc_or_d).__name__}"
-    )
-
-
 def longitudinal_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (u, w, q, theta) (Eq. 5.41)."""
-    d = _derivs(fc)
+    d = as_derivatives(fc)
     g, th = d.g0, d.theta0
     In = np.array([  # Eq. (5.41)
         [1.0, 0.0, 0.0, 0.0],
@@ -188,7 +282,7 @@ def longitudinal_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def lateral_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (v, p, phi, r) (Eq. 5.82)."""
-    d = _derivs(fc)
+    d = as_derivatives(fc)
     In = np.array([  # Eq. (5.82)
         [1.0, 0.0, 0.0, 0.0],
         [0.0, 1.0, 0.0, -d.i_x],
@@ -240,7 +334,7 @@ def longitudinal(fc, exact: bool = True) -> StateSpace:
     InputError
         If I_n is singular (Z_wdot = 1).
     """
-    d = _derivs(fc)
+    d = as_derivatives(fc)
     if exact:
         In, An, Bn = longitudinal_implicit(d)
         A, B = _solve_implicit(In, An, Bn, "longitudinal", "1 - Z_wdot")  # Eq. (5.44)
@@ -281,7 +375,7 @@ def lateral(fc, exact: bool = True) -> StateSpace:
     InputError
         If I_n is singular (i_x i_z = 1).
     """
-    d = _derivs(fc)
+    d = as_derivatives(fc)
     In, An, Bn = lateral_implicit(d)
     if exact:
         A, B = _solve_implicit(In, An, Bn, "lateral", "1 - i_x i_z")  # Eq. (5.85)

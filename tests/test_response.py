@@ -291,10 +291,38 @@ def test_mode_initial_condition_bad_mode(lon, lat):
 
 def test_unit_perturbation(lon, lat):
     np.testing.assert_array_equal(unit_perturbation(lon.scaled(), "alpha"), [0, 1, 0, 0])
-    np.testing.assert_array_equal(unit_perturbation(lon, "alpha"), [0, 1, 0, 0])  # w
     np.testing.assert_array_equal(unit_perturbation(lat.scaled(), "p"), [0, 1, 0, 0])
+    np.testing.assert_array_equal(unit_perturbation(lon, "w"), [0, 1, 0, 0])  # 1 ft/s
     with pytest.raises(InputError, match="^state"):
         unit_perturbation(lat, "theta")
+
+
+def test_unit_alpha_on_the_dimensional_plant_is_one_radian(lon, lat):
+    # issue 10 item 4: alpha = w/u0 (Eq. 5.59), so 1 rad of alpha is w = u0 [ft/s]
+    u0 = lon.u0
+    np.testing.assert_allclose(unit_perturbation(lon, "alpha"), [0, u0, 0, 0], rtol=1e-15)
+    np.testing.assert_allclose(unit_perturbation(lat, "beta"), [u0, 0, 0, 0], rtol=1e-15)
+    # 1 ft/s of w on the scaled plant is alpha = 1/u0
+    np.testing.assert_allclose(unit_perturbation(lon.scaled(), "w"), [0, 1 / u0, 0, 0])
+    # the same physical motion from either plant: D x_dimensional = x_scaled
+    t = np.linspace(0.0, 20.0, 201)
+    xd = fd.simulate(lon, t, unit_perturbation(lon, "alpha"))
+    xs = fd.simulate(lon.scaled(), t, unit_perturbation(lon.scaled(), "alpha"))
+    np.testing.assert_allclose(xd.state("alpha"), xs.state("alpha"), atol=1e-12)
+    np.testing.assert_allclose(xd.state("w"), u0 * xs.state("alpha"), atol=1e-9)
+    np.testing.assert_allclose(xs.state("u"), xd.state("u"), atol=1e-9)  # u = u0 (u/u0)
+    np.testing.assert_allclose(xd.state("u/u0"), xd.state("u") / u0, rtol=1e-15)
+    assert xd.state("alpha")[0] == pytest.approx(1.0)
+
+
+def test_angle_names_need_u0_or_the_plants_own_state(lon):
+    with pytest.raises(InputError, match="^state.*'alpha'"):
+        lon.state_index("alpha")  # an index alone cannot carry the factor 1/u0
+    generic = fd.spring_mass_damper(0.5, 1.0)
+    with pytest.raises(InputError, match="^state"):
+        unit_perturbation(generic, "alpha")
+    with pytest.raises(InputError, match="^state"):
+        unit_perturbation(lon, 3)
 
 
 def test_unit_alpha_excites_both_longitudinal_modes(lon):
@@ -437,7 +465,8 @@ def test_simulate_free_response_fields(lon):
     r = simulate(lon, t, x0=[0, 1.0, 0, 0])
     assert r.u is None and r.states == lon.states and r.state_units == lon.state_units
     assert r.x.shape == (11, 4) and r.stable
-    np.testing.assert_array_equal(r.state("alpha"), r.x[:, 1])
+    np.testing.assert_array_equal(r.state("w"), r.x[:, 1])
+    np.testing.assert_allclose(r.state("alpha"), r.x[:, 1] / lon.u0, rtol=1e-15)  # Eq. (5.59)
     with pytest.raises(ValueError):
         r.x[0, 0] = 1.0  # read-only
     np.testing.assert_array_equal(simulate(lon, t).x, 0.0)
