@@ -36,6 +36,7 @@ from .approximations import (
 from .atmosphere import G0, Atmosphere, atmosphere
 from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
+from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant
 from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
 from .modal import (
     Mode,
@@ -124,6 +125,8 @@ __all__ = [
     "Phasor", "phasor", "lag_deg",
     # parameter loci
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values",
+    # flight paths: where the airplane goes in each mode
+    "FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES",
     # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
     "plotting", "widgets",
     # text output
