@@ -3,10 +3,36 @@
 :func:`sweep` computes the roots of the longitudinal (Eq. 5.44) or lateral/directional
 (Eq. 5.85) plant matrix over a range of one aerodynamic coefficient, or of the static
 margin (Fig. 5.7), with every root kept in its own column as it moves, and names the
-mode each root belongs to with the rule of :func:`flightdyn.modes`.
+mode each root belongs to.
 :func:`critical_values` finds where a mode becomes critically damped (an oscillatory
 pair meets the real axis, or forms from two real roots) and where a root crosses the
 imaginary axis (a stability boundary), refined with a bracketing root finder.
+
+Naming rule along a sweep (tracked names)
+-----------------------------------------
+Mode names are decided once, not point by point:
+
+1. At the first value of the sweep the roots are named by the physics rule of
+   :func:`flightdyn.modes` (time-scale separation, eigenvector content).
+2. Each root then keeps its name along its tracked branch (its column), whatever the
+   order of the root magnitudes becomes.
+3. A name changes only at an event on the real axis:
+
+   * two real roots that meet and form a complex pair: if both came from the *same*
+     mode the pair keeps that name (a split phugoid closing again); if they came from
+     *different* modes the pair is a new mode, the **third oscillatory** mode of the
+     longitudinal plant (Fig. 5.7) or the **roll-spiral** oscillation of the lateral
+     plant (a pair of any other two lateral parents is named 'oscillatory');
+   * a complex pair that meets the real axis and splits keeps its name on both real
+     roots (a non-oscillatory phugoid, condition 7; a Dutch roll split into two real
+     roots, one of which can be a directional divergence for C_n_beta < 0).
+
+So a name never jumps from one column to another, and a stability boundary is
+reported for the mode whose branch crosses the imaginary axis (a short-period root
+moving through the origin is a static divergence of the short period). The names of
+a root are therefore those of the sweep, not always those :func:`flightdyn.modes`
+would give to that plant on its own. Whether a root is one of a complex pair is
+decided by :func:`flightdyn.modal.classify_roots`, the classifier of every module.
 
 Speed. Every entry of I_n and A_n (Eqs. 5.41, 5.82) is affine in any single
 coefficient, and so is the plant A = I_n^-1 A_n for every coefficient except
@@ -30,7 +56,7 @@ from scipy.optimize import brentq
 from ._checks import readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
-from .modal import modes
+from .modal import classify_roots, mode_roots, modes
 from .statespace import (
     StateSpace,
     lateral,
@@ -77,14 +103,16 @@ class Locus:
         first value the columns are in the order of :func:`flightdyn.modes`, a pair
         as (Im > 0, Im < 0).
     mode_names : ndarray, shape (N, n), str
-        Name (by :func:`flightdyn.modes`) of the mode the root in each column belongs
-        to at each value: 'short period', 'phugoid', 'third oscillatory',
-        'dutch roll', 'roll', 'spiral', 'roll-spiral'.
+        Tracked name of the mode the root in each column belongs to at each value
+        (the naming rule of this module: named by :func:`flightdyn.modes` at the
+        first value, changed only where two real roots of different modes form a
+        pair): 'short period', 'phugoid', 'third oscillatory', 'dutch roll',
+        'roll', 'spiral', 'roll-spiral', 'oscillatory'.
     branch_names : ndarray, shape (n,), str
         ``mode_names[0]``: the mode each column starts in.
     oscillatory : ndarray, shape (N, n), bool
-        True where the root is one of a complex pair (by the tolerance of
-        :func:`flightdyn.modes`).
+        True where the root is one of a complex pair (by
+        :func:`flightdyn.modal.classify_roots`).
     axis : str
         'longitudinal' or 'lateral'.
     exact : bool
@@ -109,8 +137,14 @@ class Locus:
 
     @property
     def stable(self) -> np.ndarray:
-        """(N,) bool: every root has Re < 0 at that value."""
-        return np.all(self.eigenvalues.real < 0, axis=1)
+        """(N,) bool: no root is unstable at that value (by
+        :func:`flightdyn.modal.classify_roots`; a neutral root does not count)."""
+        return np.all(classify_roots(self.eigenvalues)[1] <= 0, axis=1)
+
+    @property
+    def neutral(self) -> np.ndarray:
+        """(N, n) bool: the root is neutral (Re = 0 within NEUTRAL_TOL rho)."""
+        return classify_roots(self.eigenvalues)[1] == 0
 
     def __len__(self) -> int:
         return len(self.values)
@@ -144,6 +178,12 @@ class CriticalValue:
     eigenvalue : complex
         The root there [1/s], Im >= 0: the double real root, or i omega (0 for a real
         root).
+    resolved : bool
+        False if the root finder could not isolate the event (two events closer than
+        the finest subdivision, or a function that does not change sign there):
+        ``value`` is then NaN and ``bracket`` holds the interval.
+    bracket : (float, float)
+        The interval of the parameter (in sweep order) the event lies in.
     """
 
     value: float
@@ -151,8 +191,14 @@ class CriticalValue:
     mode: str
     direction: str
     eigenvalue: complex = 0j
+    resolved: bool = True
+    bracket: tuple[float, float] = (math.nan, math.nan)
 
     def __str__(self) -> str:
+        if not self.resolved:
+            a, b = self.bracket
+            return (f"{self.mode}: {self.kind} unresolved between {a:.6g} and {b:.6g} "
+                    f"({self.direction})")
         return f"{self.mode}: {self.kind} at {self.value:.6g} ({self.direction})"
 
 
@@ -328,70 +374,73 @@ def _track(raw: np.ndarray, ref: np.ndarray | None = None) -> np.ndarray:
 
 # -- mode names -------------------------------------------------------------------
 
-def _mode_roots(ms) -> tuple[np.ndarray, list[str]]:
-    roots, names = [], []
-    for m in ms:
-        for r in m.roots:
-            roots.append(r)
-            names.append(m.name)
-    return np.array(roots, dtype=complex), names
-
-
 def _names_at(family: _Family, A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Names per column at one point, and the columns in fd.modes order."""
-    roots, names = _mode_roots(modes(family.state_space(A)))
+    """Names per column at one point by fd.modes, and the columns in fd.modes order."""
+    roots, names = mode_roots(modes(family.state_space(A)))
     perm = _PERMS[_best_perm(np.abs(lam[None, :] - roots[:, None]) ** 2)]  # mode root k -> col
     out = np.empty(_N, dtype=object)
     out[perm] = names
     return out.astype(str), perm
 
 
-def _name_all(family: _Family, A: np.ndarray, lam: np.ndarray, osc: np.ndarray,
-              first=None) -> np.ndarray:
-    """Names (N, n) by fd.modes, called once per run of equal naming signature.
+def _partners(lam: np.ndarray, pair: np.ndarray) -> np.ndarray:
+    """(N, n) column of the conjugate partner of each paired root, -1 for a real root."""
+    d = np.abs(lam[:, :, None] - np.conj(lam[:, None, :]))  # d[i, j, k] = |l_j - conj l_k|
+    ok = pair[:, :, None] & pair[:, None, :] & ~np.eye(_N, dtype=bool)[None]
+    d = np.where(ok, d, np.inf)
+    part = np.argmin(d, axis=2)
+    return np.where(pair, part, -1)
 
-    Longitudinal names, and lateral names with exactly one oscillatory pair, depend
-    only on which roots are paired and on the order of their magnitudes (see the
-    naming rule of :func:`flightdyn.modes`), so they are constant on runs where both
-    are; other lateral points also depend on eigenvectors and are named one by one.
-    """
+
+def _combined(a: str, b: str, axis: str) -> str:
+    """Name of a pair formed from two real roots of different modes a and b."""
+    if axis == "longitudinal":
+        return "third oscillatory"  # Fig. 5.7
+    if {a, b} == {"roll", "spiral"}:
+        return "roll-spiral"
+    return "oscillatory"
+
+
+def _tracked_names(lam: np.ndarray, pair: np.ndarray, first: np.ndarray,
+                   axis: str) -> np.ndarray:
+    """Names (N, n): ``first`` carried along each column, changed only where two real
+    roots of different modes form a pair (the naming rule of the module docstring)."""
     n_pts = lam.shape[0]
-    mag = np.where(osc, np.abs(lam), np.abs(lam.real))
-    order = np.argsort(mag, axis=1, kind="stable")
-    sig = (osc * (1 << np.arange(_N))).sum(axis=1) * _N**_N + (order * _N ** np.arange(_N)).sum(1)
-    own = np.zeros(n_pts, dtype=bool)
-    if family.axis == "lateral":
-        own = osc.sum(axis=1) != 2
-    brk = np.zeros(n_pts + 1, dtype=bool)
-    brk[0] = brk[-1] = True
-    brk[1:-1] = (sig[1:] != sig[:-1]) | own[1:] | own[:-1]
-    edges = np.flatnonzero(brk)
     names = np.empty((n_pts, _N), dtype="<U20")
-    for a, b in zip(edges[:-1], edges[1:]):
-        rep = a if a == 0 else (a + b - 1) // 2  # away from the run's edges
-        if rep == 0 and first is not None:
-            names[a:b] = first
-        else:
-            names[a:b] = _names_at(family, A[rep], lam[rep])[0]
+    part = _partners(lam, pair)
+    cur = [str(x) for x in first]
+    rows = np.flatnonzero(np.any(part[1:] != part[:-1], axis=1)) + 1
+    start = 0
+    for i in rows:
+        names[start:i] = cur
+        for j in range(_N):
+            k = int(part[i, j])
+            if k > j and part[i - 1, j] != k and cur[j] != cur[k]:  # a new pair of two modes
+                cur[j] = cur[k] = _combined(cur[j], cur[k], axis)
+        start = i
+    names[start:] = cur
     return names
 
 
-def _imag_tol(A: np.ndarray) -> np.ndarray:
-    # the tolerance of flightdyn.modes (modes._imag_tol), one per matrix of the stack
-    return 1e-7 * np.maximum(1.0, np.abs(A).max(axis=(-2, -1)))
+def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = None,
+                  ref_names: np.ndarray | None = None):
+    """Plants, tracked roots, pair flags and tracked names over ``values``.
 
-
-def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = None):
+    Without ``ref`` the first point is named by fd.modes and its columns put in the
+    order of fd.modes; with ``ref`` (the roots at values[0]) and ``ref_names`` (their
+    names) the columns follow ``ref`` and carry its names.
+    """
     A = family.matrices(values)
     raw = _eigvals(family.scaled(A))
     order = _track(raw, ref)
     lam = np.take_along_axis(raw, order, axis=1)
-    first = None
     if ref is None:  # start in the order of fd.modes
         first, perm = _names_at(family, A[0], lam[0])
         lam, first = lam[:, perm], first[perm]
-    osc = np.abs(lam.imag) > _imag_tol(A)[:, None]
-    names = _name_all(family, A, lam, osc, first)
+    else:
+        first = ref_names
+    osc = classify_roots(lam)[0]
+    names = _tracked_names(lam, osc, first, family.axis)
     return A, lam, osc, names
 
 
@@ -467,7 +516,12 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
       a1 lambda + a0 (zero when two roots sum to zero).
 
     An interval holding more than one event, or where the function does not change
-    sign, is subdivided and tracked again.
+    sign, is subdivided and tracked again; an event that still cannot be isolated
+    after 8 subdivisions is returned with ``resolved=False`` and its ``bracket``
+    (``value`` NaN), never as a value at the midpoint. The ``mode`` of each event
+    is the tracked name of the branch (naming rule of this module), so a root that
+    keeps its mode's name through a change of the magnitude order is still reported
+    under that name.
 
     Parameters
     ----------
@@ -504,7 +558,7 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
             found.extend(_refine(family, values[i], values[i + 1], lam[i], lam[i + 1],
                                  names[i], names[i + 1], 0))
     sign = 1.0 if stop > start else -1.0
-    found.sort(key=lambda c: sign * c.value)
+    found.sort(key=lambda c: sign * (c.value if c.resolved else 0.5 * sum(c.bracket)))
     return found
 
 
@@ -525,11 +579,11 @@ def _check_bounds(bounds) -> tuple[float, float]:
 def _events(la: np.ndarray, lb: np.ndarray) -> list[tuple[str, tuple[int, ...]]]:
     """Events between two tracked rows: ('coalescence' | 'real' | 'pair', columns).
 
-    Uses the exact structure LAPACK returns (real roots have Im exactly 0), which is
-    also the sign structure of the discriminant.
+    Pairs and real roots are told apart by :func:`flightdyn.modal.classify_roots`,
+    as everywhere else.
     """
     out = []
-    ca, cb = la.imag != 0, lb.imag != 0
+    ca, cb = classify_roots(la)[0], classify_roots(lb)[0]
     changed = np.flatnonzero(ca != cb)
     for k in range(0, len(changed), 2):
         out.append(("coalescence", tuple(int(c) for c in changed[k:k + 2])))
@@ -588,11 +642,10 @@ def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
             root = brentq(f, pa, pb, xtol=_XTOL, rtol=4 * np.finfo(float).eps)
         if root is not None:
             return [_critical(family, kind, cols, root, pa, pb, la, lb, na, nb)]
-    if depth >= _MAX_DEPTH or abs(pb - pa) <= _XTOL:  # unresolved: report the midpoint
-        mid = 0.5 * (pa + pb)
-        return [_critical(family, k, c, mid, pa, pb, la, lb, na, nb) for k, c in events]
+    if depth >= _MAX_DEPTH or abs(pb - pa) <= _XTOL:  # unresolved: say so, with the bracket
+        return [_critical(family, k, c, None, pa, pb, la, lb, na, nb) for k, c in events]
     sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
-    _, lam, _, names = _locus_arrays(family, sub, ref=la)
+    _, lam, _, names = _locus_arrays(family, sub, ref=la, ref_names=na)
     out = []
     for i in range(_SUBDIVIDE):
         out.extend(_refine(family, sub[i], sub[i + 1], lam[i], lam[i + 1], names[i],
@@ -601,20 +654,26 @@ def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
 
 
 def _critical(family, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue:
+    """The event ``kind`` of columns ``cols`` at ``root`` (None: unresolved in [pa, pb])."""
     c = cols[0]
-    t = 0.0 if pb == pa else (root - pa) / (pb - pa)
-    guess = la[c] + t * (lb[c] - la[c])
-    lam = _roots_at(family, root)
-    at = complex(lam[np.argmin(np.abs(lam - guess))])
-    at = at.conjugate() if at.imag < 0 else at
+    bracket = (float(pa), float(pb))
+    if root is None:
+        at = complex(math.nan, math.nan)
+    else:
+        t = 0.0 if pb == pa else (root - pa) / (pb - pa)
+        guess = la[c] + t * (lb[c] - la[c])
+        lam = _roots_at(family, root)
+        at = complex(lam[np.argmin(np.abs(lam - guess))])
+        at = at.conjugate() if at.imag < 0 else at
+    value = math.nan if root is None else float(root)
     if kind == "coalescence":
-        complex_a = la[c].imag != 0
+        complex_a = bool(classify_roots(la)[0][c])
         mode = (na if complex_a else nb)[c]
         direction = "pair becomes real" if complex_a else "pair forms"
-        return CriticalValue(float(root), "critical damping", str(mode), direction,
-                             complex(at.real, 0.0))
+        return CriticalValue(value, "critical damping", str(mode), direction,
+                             complex(at.real, 0.0), root is not None, bracket)
     stable_a = la[c].real < 0
     mode = (na if stable_a else nb)[c]
     direction = "becomes unstable" if stable_a else "becomes stable"
-    return CriticalValue(float(root), "stability boundary", str(mode), direction,
-                         complex(0.0, at.imag))
+    return CriticalValue(value, "stability boundary", str(mode), direction,
+                         complex(0.0, abs(at.imag)), root is not None, bracket)

@@ -164,21 +164,109 @@ def test_tracking_across_a_coalescence_without_a_swap():
 
 # --- names, direct plants, fast path ---------------------------------------------------------
 
-@pytest.mark.parametrize("parameter, lo, hi, axis", [
-    ("static_margin", 0.22, -0.05, "longitudinal"),
-    ("Cl_p", -0.5, 0.2, "lateral"),  # two pairs (roll-spiral): named point by point
-    ("Cn_beta", -0.6, 0.69, "lateral"),  # the dutch roll splits into two real roots
-])
-def test_mode_names_agree_with_modes(fc2, parameter, lo, hi, axis):
-    values = np.linspace(lo, hi, 121)
-    loc = sweep(fc2, parameter, values, axis=axis)
-    for i in range(0, 121, 8):
-        ms = fd.modes(plant(fc2, parameter, values[i], axis))
-        for m in ms:
-            for root in m.roots:
-                k = int(np.argmin(np.abs(loc.eigenvalues[i] - root)))
-                assert loc.mode_names[i, k] == m.name, (values[i], ms)
-    assert np.array_equal(loc.branch_names, loc.mode_names[0])
+SWEEPS = [  # issue 10: the sweeps a student reaches from the explorers
+    ("static_margin", 0.30, -0.05, "longitudinal"),
+    ("Cl_beta", -0.041, -0.9, "lateral"),
+    ("Cn_beta", 0.69, -0.6, "lateral"),
+    ("Cl_p", -0.5, 0.2, "lateral"),  # roll and spiral couple into a pair (roll-spiral)
+]
+NAMES = {"short period", "phugoid", "third oscillatory", "dutch roll", "roll", "spiral",
+         "roll-spiral", "oscillatory"}
+
+
+@pytest.mark.parametrize("condition", ["2", "5", "7", "9", "10"])
+@pytest.mark.parametrize("parameter, start, stop, axis", SWEEPS)
+def test_tracked_name_changes_only_where_its_column_changes_character(
+        b747, condition, parameter, start, stop, axis):
+    fc = b747.condition(condition)
+    values = np.linspace(start, stop, 351)
+    loc = sweep(fc, parameter, values, axis=axis)
+    lam = loc.eigenvalues
+    # the first value is named by the physics rule of fd.modes
+    ms = fd.modes(plant(fc, parameter, values[0], axis))
+    for m in ms:
+        for root in m.roots:
+            assert loc.mode_names[0, int(np.argmin(np.abs(lam[0] - root)))] == m.name
+    # pair character from the direct plant's eigenvalues, not from the locus' flags
+    direct = np.abs(lam.imag) > 1e-6 * np.abs(lam).max(axis=1, keepdims=True)
+    for k in range(4):
+        for i in range(1, len(values)):
+            a, b = loc.mode_names[i - 1, k], loc.mode_names[i, k]
+            assert b in NAMES
+            if a != b:  # only where two real roots form a pair
+                assert not direct[i - 1, k] and direct[i, k], (k, values[i], a, b)
+    # a conjugate pair always shares one name
+    for i in range(len(values)):
+        for k in np.flatnonzero(direct[i]):
+            partner = int(np.argmin(np.abs(lam[i] - np.conj(lam[i, k])) + (np.arange(4) == k)))
+            assert loc.mode_names[i, k] == loc.mode_names[i, partner]
+    # critical values use the same tracked names
+    for c in critical_values(fc, parameter, (start, stop), axis=axis):
+        assert c.resolved and c.mode in set(loc.mode_names.ravel()), c
+
+
+def test_condition_5_static_margin_short_period_divergence_keeps_its_name(b747):
+    # issue 10 item 2: at SM ~ -0.037 the point-by-point rule relabelled the continuous
+    # phugoid pair 'third oscillatory' and a short-period real root 'phugoid'
+    fc5 = b747.condition(5)
+    cvs = critical_values(fc5, "static_margin", (0.30, -0.05))
+    assert "third oscillatory" not in {c.mode for c in cvs}
+    ph = [c for c in cvs if c.mode == "phugoid" and c.kind == "stability boundary"]
+    sp = [c for c in cvs if c.mode == "short period" and c.kind == "stability boundary"]
+    assert [c.direction for c in ph] == ["becomes unstable", "becomes stable"]
+    assert ph[-1].value == pytest.approx(-0.0389, abs=1e-4) and ph[-1].eigenvalue.imag > 0
+    # the short-period real root through the origin: static divergence, det A = 0
+    (div,) = sp
+    assert div.direction == "becomes unstable" and div.eigenvalue == 0
+    assert div.value == pytest.approx(-0.0464, abs=1e-4)
+    for c in cvs:
+        assert_transition(fc5, "static_margin", "longitudinal", c, 0.30, -0.05)
+    det = [np.linalg.det(plant(fc5, "static_margin", div.value + d).A) for d in (1e-6, -1e-6)]
+    assert det[0] * det[1] < 0
+    loc = sweep(fc5, "static_margin", np.linspace(0.30, -0.05, 351))
+    assert set(loc.mode_names[-1]) == {"short period", "phugoid"}
+    col = int(np.argmax(loc.eigenvalues[-1].real))  # the diverging root
+    assert loc.mode_names[-1, col] == "short period" and set(loc.mode_names[:, col]) == {
+        "short period"}
+
+
+def test_condition_2_weathercock_roll_stays_in_its_column_and_dutch_roll_diverges(fc2):
+    # issue 10 item 2: 'roll' moved between columns at Cn_beta ~ -0.426
+    loc = sweep(fc2, "Cn_beta", np.linspace(0.69, -0.6, 400), axis="lateral")
+    for k, name in enumerate(loc.branch_names):
+        assert set(loc.mode_names[:, k]) == {str(name)}
+    cvs = critical_values(fc2, "Cn_beta", (0.69, -0.6), axis="lateral")
+    (split,) = [c for c in cvs if c.kind == "critical damping"]
+    # the Dutch roll meets the real axis near -0.268 and both real roots stay 'dutch roll'
+    assert split.mode == "dutch roll" and split.direction == "pair becomes real"
+    assert split.value == pytest.approx(-0.268, abs=1e-3)
+    assert_transition(fc2, "Cn_beta", "lateral", split, 0.69, -0.6)
+    # the pair went unstable first (near -0.032), so below the split both real roots
+    # diverge: the directional divergence, still reported as the dutch roll
+    (boundary,) = [c for c in cvs if c.mode == "dutch roll" and c.kind == "stability boundary"]
+    assert boundary.value > split.value and boundary.eigenvalue.imag > 0
+    last = loc.eigenvalues[-1][loc.mode_names[-1] == "dutch roll"]
+    direct = np.linalg.eigvals(plant(fc2, "Cn_beta", -0.6, "lateral").A)
+    assert np.sum((direct.imag == 0) & (direct.real > 0)) == 2
+    assert np.all(last.imag == 0) and np.all(last.real > 0)
+
+
+def test_pair_of_two_modes_is_named_once_and_keeps_the_name(fc2):
+    # Fig. 5.7: the third oscillatory mode forms from a short-period and a phugoid root
+    loc = sweep(fc2, "static_margin", np.linspace(0.22, -0.05, 271))
+    third = np.flatnonzero(loc.mode_names[-1] == "third oscillatory")
+    assert sorted(str(loc.branch_names[k]) for k in third) == ["phugoid", "short period"]
+    # lateral: roll and spiral coupling into one pair (C_l_p > 0)
+    loc = sweep(fc2, "Cl_p", np.linspace(-0.5, 0.2, 141), axis="lateral")
+    rs = np.flatnonzero(loc.mode_names[-1] == "roll-spiral")
+    assert sorted(str(loc.branch_names[k]) for k in rs) == ["roll", "spiral"]
+    assert np.all(loc.oscillatory[-1, rs])
+
+
+def test_unresolved_event_is_reported_with_its_bracket():
+    cv = CriticalValue(float("nan"), "critical damping", "phugoid", "pair forms",
+                       resolved=False, bracket=(0.1, 0.2))
+    assert "unresolved between 0.1 and 0.2" in str(cv)
 
 
 def test_first_columns_follow_modes_order(fc2):
