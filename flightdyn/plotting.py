@@ -329,9 +329,16 @@ class BlitManager:
     ----------
     canvas : FigureCanvas with ``copy_from_bbox`` (Agg, ipympl)
     artists : iterable of Artist
+    full_draw : {'draw', 'draw_idle'}
+        How a full redraw is done: ``canvas.draw()`` now, or ``canvas.draw_idle()``
+        (ipympl: the front end asks for the frame; the background is cached when that
+        draw happens, and until then every update is a ``draw_idle``).
     """
 
-    def __init__(self, canvas, artists=()):
+    def __init__(self, canvas, artists=(), full_draw: str = "draw"):
+        if full_draw not in ("draw", "draw_idle"):
+            raise ValueError(f"full_draw: expected 'draw' or 'draw_idle', got {full_draw!r}")
+        self.full_draw = full_draw
         self.canvas = canvas
         self.figure = canvas.figure
         self._artists: list = []
@@ -398,7 +405,11 @@ class BlitManager:
     def update(self, full: bool = False) -> str:
         """Show the current state of the artists; returns 'blit' or 'full'."""
         if full or self._background is None or self._view_changed():
-            self.canvas.draw()
+            if self.full_draw == "draw_idle":
+                self._background = None
+                self.canvas.draw_idle()
+            else:
+                self.canvas.draw()
             self.full_draws += 1
             return "full"
         self.canvas.restore_region(self._background)

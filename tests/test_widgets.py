@@ -1,12 +1,18 @@
-"""flightdyn.widgets: drive every explorer without a browser (Agg, Image fallback).
+"""flightdyn.widgets: each explorer's compute() on its own, then the wiring (Agg, Image).
 
-After each control change the artists must hold exactly what the package computes for
-that value, the figure must be the same object (updated, not rebuilt), and the text
-outputs (mode table, summary) must follow.
+compute() is called directly with a params dataclass (no widgets) and checked against
+the package's physics computed here independently. The wiring tests set each control
+and check that the artists hold exactly what an independent computation gives for that
+value, that the figure is the same object (updated, not rebuilt), and that the text
+outputs (mode table, summary, status line) follow.
 """
 
-import io
-import threading
+import inspect
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
 
 import matplotlib
 import numpy as np
@@ -15,6 +21,8 @@ import pytest
 import flightdyn as fd
 from flightdyn import loci, phasors, response, widgets
 from flightdyn.errors import InputError
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def _xy(z):
@@ -35,17 +43,133 @@ def _classes(w):
     return set(w._dom_classes)
 
 
+def _values(slider):
+    return [v for _, v in slider.options]
+
+
+def _from_browser(slider, value):
+    """What a front-end move sends: the integer index of the option (ipywidgets 8)."""
+    slider.set_state({"index": _values(slider).index(value)})
+
+
+# -- the layer itself ----------------------------------------------------------------------
+
+def test_no_private_library_internals_in_the_package():
+    """Issue 12: none of the private names of ipywidgets/ipympl/matplotlib it listed."""
+    names = ["_property_lock", "_kernel_set", "_stale_echo", "_is_echo", "_float_noise",
+             "_snap", "_slider_value", "get_diff_image", "_closed", "syncing_data_url",
+             "_png_is_old", "_force_full", "_last_buff", "diff_frame", "FigureManager",
+             "_pylab_helpers"]
+    assert not (REPO / "flightdyn" / "_png.py").exists()
+    for path in (REPO / "flightdyn").glob("*.py"):
+        text = path.read_text()
+        found = [n for n in names if re.search(rf"\b{re.escape(n)}\b", text)]
+        assert not found, f"{path.name}: {found}"
+
+
+def test_base_class_is_small_and_compute_is_static():
+    src = inspect.getsource(widgets.Explorer)
+    assert len(src.splitlines()) <= 200
+    for cls in (widgets.SpringMassDamperExplorer, widgets.LongitudinalExplorer,
+                widgets.LateralExplorer, widgets.RootLocusExplorer):
+        assert isinstance(inspect.getattr_static(cls, "compute"), staticmethod)
+
+
+def test_exact_values_are_the_decimal_floats():
+    v = widgets.exact_values(-0.05, 0.30, 3, extra=[0.22105])
+    assert v[0] == -0.05 and v[-1] == 0.3 and 0.05 in v and 0.221 in v and 0.22105 in v
+    assert len(v) == 351 + 1
+    assert all(b > a for a, b in zip(v, v[1:]))
+    opts = widgets.exact_options([0.001, 0.22105, 1.0])
+    assert opts == [("0.001", 0.001), ("0.22105", 0.22105), ("1.000", 1.0)]
+
+
 def test_backend_detection(monkeypatch):
     # tests run on Agg (or another non-ipympl backend): the Image fallback
     assert widgets.active_backend() == "image"
     for name in ("module://ipympl.backend_nbagg", "widget", "ipympl"):
         monkeypatch.setitem(matplotlib.rcParams, "backend", name)
         assert widgets.active_backend() == "ipympl"
+    monkeypatch.undo()
     with pytest.raises(InputError, match="backend"):
         widgets.spring_mass_damper_explorer(backend="tk")
+    with pytest.raises(InputError, match="needs the ipympl backend"):
+        widgets.spring_mass_damper_explorer(backend="ipympl")
 
 
-# -- spring-mass-damper ------------------------------------------------------------------
+def test_memo_is_bounded_and_keyed():
+    calls = []
+    for k in range(widgets._MEMO_SIZE + 10):
+        widgets.memo(("test", k), lambda k=k: calls.append(k) or k)
+    assert len(widgets._MEMO) <= widgets._MEMO_SIZE
+    assert widgets.memo(("test", widgets._MEMO_SIZE + 9), lambda: -1) == \
+        widgets._MEMO_SIZE + 9  # recent: kept
+    assert widgets.memo(("test", 0), lambda: -1) == -1  # oldest: evicted, made again
+
+
+# -- compute() alone, no widgets --------------------------------------------------------------
+
+@pytest.mark.parametrize("zeta, case", [(0.7, "underdamped"), (1.0, "critically damped"),
+                                        (2.0, "overdamped"), (0.0, "undamped")])
+def test_smd_compute(zeta, case):
+    s = widgets.SpringMassDamperExplorer.compute(widgets.SpringMassDamperParams(zeta, 2.0))
+    # Eq. (5.10): s = -zeta wn +- wn sqrt(zeta^2 - 1), by hand
+    d = np.sqrt(complex(zeta**2 - 1.0))
+    _same_points(_xy(s.roots), [-zeta * 2.0 + 2.0 * d, -zeta * 2.0 - 2.0 * d])
+    assert s.case == case and f"damping case: {case}" in s.summary
+    if zeta == 0.0:  # undamped: x = cos(wn t) (Eq. 5.8 with c = 0)
+        np.testing.assert_allclose(s.x[:, 0], np.cos(2.0 * s.t), atol=1e-12)
+    if zeta == 1.0:  # critical: x = (1 + wn t) exp(-wn t)
+        np.testing.assert_allclose(s.x[:, 0], (1 + 2.0 * s.t) * np.exp(-2.0 * s.t), atol=1e-12)
+    with pytest.raises(AttributeError):
+        s.case = "x"  # frozen
+
+
+def test_longitudinal_compute(fc2):
+    s = widgets.LongitudinalExplorer.compute(widgets.LongitudinalParams(fc2, 0.05))
+    plant = fd.longitudinal(fc2.with_static_margin(0.05))
+    _same_points(_xy(s.roots), np.linalg.eigvals(plant.A), atol=1e-10)
+    scaled = plant.scaled()  # Eq. (5.59)
+    x0 = response.unit_perturbation(scaled, "alpha")
+    from scipy.linalg import expm
+
+    t = s.t_short[100]
+    np.testing.assert_allclose(s.x_short[100], expm(scaled.A * t) @ x0, atol=1e-9)
+    assert s.locus.values[0] == pytest.approx(0.30) and s.locus.values[-1] == pytest.approx(-0.05)
+    assert [c.value for c in s.critical] == pytest.approx(
+        [c.value for c in loci.critical_values(fc2, "static_margin", (0.30, -0.05))])
+    assert "static margin = 0.0500 (nominal 0.2211)" in s.summary
+    assert "static margin = 0.050" in s.status_html
+    # the per-condition part is computed once
+    assert widgets.LongitudinalExplorer.compute(
+        widgets.LongitudinalParams(fc2, 0.1)).locus is s.locus
+
+
+def test_lateral_compute(fc2):
+    s = widgets.LateralExplorer.compute(widgets.LateralParams(fc2, -0.4, 0.3))
+    fcv = fc2.replace(Cl_beta=-0.4, Cn_beta=0.3)
+    _same_points(_xy(s.roots), np.linalg.eigvals(fd.lateral(fcv).A), atol=1e-10)
+    la, _ = s.loci["Cl_beta"]
+    lb, _ = s.loci["Cn_beta"]
+    # each locus sweeps one coefficient at the other's current value (so runs through it)
+    ref = loci.sweep(fcv, "Cn_beta", lb.values, axis="lateral")
+    np.testing.assert_allclose(lb.eigenvalues, ref.eigenvalues)
+    assert la.values[0] == pytest.approx(-0.041) and la.values[-1] == pytest.approx(-0.561)
+    ph = phasors.phasor(fd.lateral(fcv).scaled(), "dutch roll")
+    np.testing.assert_allclose(s.phasor.values, ph.values)
+    assert "Cl_beta = -0.4000, Cn_beta = 0.3000" in s.summary
+
+
+def test_root_locus_compute(fc2):
+    p = widgets.RootLocusParams(fc2, "Cn_beta", -0.07, 0.69, 0.66)
+    s = widgets.RootLocusExplorer.compute(p)
+    assert "unstable: spiral" in s.status  # Fig. 5.12: spiral unstable above ~0.657
+    _same_points(_xy(s.roots), np.linalg.eigvals(fd.lateral(fc2.replace(Cn_beta=0.66)).A),
+                 atol=1e-10)
+    assert "2. spiral: stability boundary at 0.6564 (becomes unstable)" in s.summary
+
+
+# -- wiring: spring-mass-damper --------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def smd():
@@ -59,76 +183,71 @@ def test_smd_controls_css_and_display(smd):
     assert "flightdyn-explorer" in _classes(smd.widget)
     for name, w in smd.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
-    assert (smd.controls["zeta"].min, smd.controls["zeta"].max) == (0.0, 3.0)
-    assert (smd.controls["wn"].min, smd.controls["wn"].max) == (0.1, 5.0)
+    assert (_values(smd.controls["zeta"])[0], _values(smd.controls["zeta"])[-1]) == (0.0, 3.0)
+    assert (_values(smd.controls["wn"])[0], _values(smd.controls["wn"])[-1]) == (0.1, 5.0)
     bundle = smd._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
     assert bundle["text/plain"].startswith("<SpringMassDamperExplorer: zeta = 0.30")
     assert smd.backend == "image" and smd._view.value[:4] == b"\x89PNG"
 
 
-@pytest.mark.parametrize("zeta, case", [(0.7, "underdamped"), (1.0, "critically damped"),
-                                        (2.0, "overdamped"), (0.0, "undamped")])
-def test_smd_each_damping_case(smd, zeta, case):
+@pytest.mark.parametrize("zeta", [0.7, 1.0, 2.0, 0.0])
+def test_smd_each_control_sets_the_artists(smd, zeta):
     fig, line = smd.figure, smd.response_plot.lines["x"]
     smd.controls["wn"].value = 2.0
     smd.controls["zeta"].value = zeta
-    x, xd = response.spring_mass_damper_response(zeta, 2.0, smd.t, 1.0, 0.0)
+    x, xd = response.spring_mass_damper_response(zeta, 2.0, smd.state.t, 1.0, 0.0)
     assert smd.figure is fig and smd.response_plot.lines["x"] is line
     np.testing.assert_array_equal(line.get_ydata(), x)
     np.testing.assert_array_equal(smd.response_plot.lines["xdot"].get_ydata(), xd)
     _same_points(smd.roots_plot.points.get_offsets(), fd.second_order_roots(zeta, 2.0))
-    assert smd.roots_plot.label.get_text().startswith(case)
-    assert f"damping case: {case}" in smd.summary()
+    assert smd.roots_plot.label.get_text().startswith(fd.damping_case(zeta))
     assert smd.mode_table_text == fd.format_mode_table(fd.modes(fd.spring_mass_damper(zeta, 2.0)))
+    assert f"ζ = {zeta:.2f}" in smd.status.value
     assert smd.last_error is None
 
 
 def test_smd_velocity_perturbation(smd):
     smd.controls["zeta"].value = 0.3
     smd.controls["perturbation"].value = "velocity"
-    x = smd.response_plot.lines["x"].get_ydata()
-    assert x[0] == 0.0
+    assert smd.response_plot.lines["x"].get_ydata()[0] == 0.0
     assert smd.response_plot.lines["xdot"].get_ydata()[0] == pytest.approx(1.0)
     assert "x(0) = 0, dx/dt(0) = 1" in smd.summary()
     smd.controls["perturbation"].value = "displacement"
 
 
-def test_smd_float_noise_from_the_front_end_is_removed(smd):
-    smd.controls["zeta"].value = 0.9999999999999999  # what a browser slider sends for 1.0
-    assert smd.state["zeta"] == 1.0 and smd.state["case"] == "critically damped"
+def test_smd_browser_moves_are_exact(smd):
+    """A front-end move sends an option index: the value is exactly the grid value (the
+    old float sliders got 0.9999999999999999 for 1.0 and needed an echo filter)."""
+    _from_browser(smd.controls["zeta"], 1.0)
+    assert smd.state.params.zeta == 1.0 and smd.state.case == "critically damped"
+    # a cell sets two values; the last one set is what the figure shows
+    smd.controls["zeta"].value = 0.5
+    smd.controls["zeta"].value = 0.15
+    assert smd.state.params.zeta == 0.15
+    _from_browser(smd.controls["zeta"], 0.42)  # a user's move is never dropped
+    assert smd.state.params.zeta == 0.42
     smd.controls["zeta"].value = 0.3
 
 
-def test_smd_stale_browser_echo_is_ignored(smd):
-    """A cell sets zeta twice; the browser's float copy of the first arrives last."""
-    zeta = smd.controls["zeta"]
-    zeta.value = 1.0
-    zeta.value = 0.15
-    zeta.set_state({"value": 0.9999999999999999})  # as a front-end message does
-    assert zeta.value == 0.15 and smd.state["zeta"] == 0.15
-    zeta.set_state({"value": 0.15000000000000002})  # the copy of the latest: harmless
-    assert smd.state["zeta"] == 0.15
-    zeta.set_state({"value": 0.5})  # a move by the user
-    assert smd.state["zeta"] == 0.5
-    zeta.value = 0.3
+def test_smd_off_grid_and_out_of_range_values_are_refused(smd):
+    from traitlets import TraitError
 
-
-def test_smd_slider_is_clamped_to_physical_values(smd):
-    smd.controls["zeta"].value = -1.0
-    assert smd.controls["zeta"].value == 0.0
-    smd.controls["wn"].value = 0.0
-    assert smd.controls["wn"].value == pytest.approx(0.1)
+    for bad in (-1.0, 0.305, 3.5):
+        with pytest.raises(TraitError):
+            smd.controls["zeta"].value = bad
+    assert smd.state.params.zeta == 0.3
 
 
 def test_smd_slider_moves_are_blitted(smd):
     smd.controls["zeta"].value = 0.30
     blits = smd._blit.blits
+    png = smd._view.value
     smd.controls["zeta"].value = 0.31
-    assert smd._blit.blits == blits + 1
+    assert smd._blit.blits == blits + 1 and smd._view.value != png
 
 
-# -- longitudinal -------------------------------------------------------------------------
+# -- wiring: longitudinal ---------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def lon_ex():
@@ -138,14 +257,13 @@ def lon_ex():
 
 
 def test_longitudinal_controls(lon_ex, fc2):
-    sm = lon_ex.controls["static_margin"]
-    assert sm.min <= -0.05 and sm.max >= 0.30
-    assert sm.value == pytest.approx(fc2.static_margin)
+    v = _values(lon_ex.controls["static_margin"])
+    assert v[0] == -0.05 and v[-1] == 0.30 and fc2.static_margin in v
+    assert lon_ex.controls["static_margin"].value == fc2.static_margin
     assert set(lon_ex.controls) == {"static_margin", "condition"}
     assert lon_ex.controls["condition"].value == "2"
     for name, w in lon_ex.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
-    assert "flightdyn-explorer" in _classes(lon_ex.widget)
 
 
 def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
@@ -156,11 +274,9 @@ def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
     table_before = lon_ex.mode_table_text
     lon_ex.controls["static_margin"].value = 0.05
     plant = fd.longitudinal(fc2.with_static_margin(0.05))
-    # the current-point marker holds the eigenvalues of the plant at that static margin
     _same_points(current.get_offsets(), np.linalg.eigvals(plant.A), atol=1e-10)
     assert lon_ex.locus_plot.current is current
-    # the response lines hold free_response of the scaled plant (Eq. 5.59), unit alpha
-    scaled = plant.scaled()
+    scaled = plant.scaled()  # Eq. (5.59)
     x0 = response.unit_perturbation(scaled, "alpha")
     t = line.get_xdata()
     np.testing.assert_allclose(line.get_ydata(), response.free_response(scaled, x0, t)[:, 1],
@@ -168,35 +284,32 @@ def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
     tl = lon_ex.response_plot.long.lines["theta"].get_xdata()
     np.testing.assert_allclose(lon_ex.response_plot.long.lines["theta"].get_ydata(),
                                response.free_response(scaled, x0, tl)[:, 3], atol=1e-12)
-    # phasors of both modes
     ms = fd.modes(scaled)
     ph = phasors.phasor(scaled, ms[0])
-    arrow = lon_ex.phasor_plots[0].arrows["q"]
     k = ph.states.index("q")
-    assert arrow.xy == pytest.approx((ph.values[k].real, ph.values[k].imag))
+    assert lon_ex.phasor_plots[0].arrows["q"].xy == pytest.approx(
+        (ph.values[k].real, ph.values[k].imag))
     assert lon_ex.phasor_plots[1].title.get_text().startswith("phugoid")
-    # the mode table changed and is the package's
     assert lon_ex.mode_table_text != table_before
     assert lon_ex.mode_table_text == fd.format_mode_table(ms)
     assert lon_ex.mode_table.value == fd.mode_table_html(ms)
     assert "static margin = 0.0500" in lon_ex.summary()
-    # the same figure, updated
+    assert "static margin = 0.050" in lon_ex.status.value
     assert lon_ex.figure is fig and len(fig.axes) == n_axes
     assert lon_ex.response_plot.short.lines["alpha"] is line
 
 
 def test_longitudinal_locus_is_the_sweep_over_the_slider(lon_ex, fc2, locus_steps):
-    sm = lon_ex.controls["static_margin"]
-    locus = lon_ex.state["locus"]
-    assert locus.values[0] == pytest.approx(sm.max) and locus.values[-1] == pytest.approx(sm.min)
+    v = _values(lon_ex.controls["static_margin"])
+    locus = lon_ex.state.locus
+    assert locus.values[0] == pytest.approx(v[-1]) and locus.values[-1] == pytest.approx(v[0])
     ref = loci.sweep(fc2, "static_margin", locus.values)
     np.testing.assert_allclose(locus.eigenvalues, ref.eigenvalues)
     starts, _ = locus_steps(lon_ex.locus_plot.branches)
     assert len(starts) == (len(locus.values) - 1) * 4
     np.testing.assert_allclose(starts[:, 1], locus.eigenvalues[:-1].T.ravel().imag)
-    # not recomputed per slider move
-    sm.value = 0.1
-    assert lon_ex.state["locus"] is locus
+    lon_ex.controls["static_margin"].value = 0.1
+    assert lon_ex.state.locus is locus  # not recomputed per slider move
 
 
 def test_longitudinal_unstable_is_labelled_and_readable(lon_ex):
@@ -210,12 +323,14 @@ def test_longitudinal_unstable_is_labelled_and_readable(lon_ex):
     assert "third oscillatory" in lon_ex.mode_table_text
 
 
-def test_longitudinal_condition_change(lon_ex, b747):
+def test_longitudinal_condition_change_resets_the_slider(lon_ex, b747):
     fig = lon_ex.figure
+    updates = lon_ex.updates
     lon_ex.controls["condition"].value = "5"
+    assert lon_ex.updates == updates + 1  # one update for the condition and its reset
     fc5 = b747.condition(5)
-    assert lon_ex.controls["static_margin"].value == pytest.approx(fc5.static_margin)
-    assert lon_ex.state["locus"].label == fc5.label
+    assert lon_ex.controls["static_margin"].value == fc5.static_margin
+    assert lon_ex.state.locus.label == fc5.label
     _same_points(lon_ex.locus_plot.current.get_offsets(),
                  np.linalg.eigvals(fd.longitudinal(fc5).A), atol=1e-10)
     assert fd.format_mode_table(fd.modes(fd.longitudinal(fc5).scaled())) == \
@@ -224,7 +339,7 @@ def test_longitudinal_condition_change(lon_ex, b747):
     lon_ex.controls["condition"].value = "2"
 
 
-# -- lateral ------------------------------------------------------------------------------
+# -- wiring: lateral --------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def lat_ex():
@@ -234,12 +349,10 @@ def lat_ex():
 
 
 def test_lateral_slider_ranges_cover_figs_5_11_and_5_12(lat_ex):
-    a, b = lat_ex.controls["Cl_beta"], lat_ex.controls["Cn_beta"]
-    assert a.min <= -0.561 and a.max >= -0.041
-    assert b.min <= -0.07 and b.max >= 0.69
+    a, b = _values(lat_ex.controls["Cl_beta"]), _values(lat_ex.controls["Cn_beta"])
+    assert a[0] <= -0.561 and a[-1] >= -0.041
+    assert b[0] <= -0.07 and b[-1] >= 0.69
     assert set(lat_ex.controls) == {"Cl_beta", "Cn_beta", "condition"}
-    for name, w in lat_ex.controls.items():
-        assert f"flightdyn-control-{name}" in _classes(w)
 
 
 def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
@@ -252,14 +365,12 @@ def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
     plant = fd.lateral(fcv)
     for lp in lat_ex.locus_plots.values():
         _same_points(lp.current.get_offsets(), np.linalg.eigvals(plant.A), atol=1e-10)
-    # the C_n_beta locus now runs through the current point: swept at C_l_beta = -0.4
-    locus = lat_ex.state["loci"]["Cn_beta"][0]
+    locus = lat_ex.state.loci["Cn_beta"][0]
     ref = loci.sweep(fcv, "Cn_beta", locus.values, axis="lateral")
     np.testing.assert_allclose(locus.eigenvalues, ref.eigenvalues)
     assert cn_locus.branches is branches
     seg = branches.get_segments()[0][0]
     assert seg == pytest.approx([ref.eigenvalues[0, 0].real, ref.eigenvalues[0, 0].imag])
-    # response to a unit roll rate (Fig. 5.9) and the Dutch-roll phasor (Fig. 5.10)
     scaled = plant.scaled()
     line = lat_ex.response_plot.short.lines["phi"]
     x0 = response.unit_perturbation(scaled, "p")
@@ -272,6 +383,7 @@ def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
         (ph.values[k].real, ph.values[k].imag))
     assert lat_ex.mode_table_text != table_before
     assert lat_ex.mode_table_text == fd.format_mode_table(fd.modes(scaled))
+    assert "C_lβ = -0.400" in lat_ex.status.value
     assert lat_ex.figure is fig
 
 
@@ -282,7 +394,7 @@ def test_lateral_unstable_spiral_and_dutch_roll(lat_ex):
     lat_ex.controls["Cn_beta"].value = 0.15
     lat_ex.controls["Cl_beta"].value = -0.561  # Fig. 5.11: dutch roll unstable below ~-0.532
     assert "unstable: dutch roll" in lat_ex.summary()
-    crit = lat_ex.state["loci"]["Cl_beta"][1]
+    crit = lat_ex.state.loci["Cl_beta"][1]
     assert any(c.mode == "dutch roll" and c.kind == "stability boundary" for c in crit)
 
 
@@ -290,17 +402,16 @@ def test_lateral_condition_change(lat_ex, b747):
     fig = lat_ex.figure
     lat_ex.controls["condition"].value = "10"  # cruise, M = 0.9: an unstable spiral
     fc10 = b747.condition(10)
-    assert lat_ex.controls["Cl_beta"].value == pytest.approx(fc10["Cl_beta"])
-    assert lat_ex.controls["Cn_beta"].value == pytest.approx(fc10["Cn_beta"])
+    assert lat_ex.controls["Cl_beta"].value == fc10["Cl_beta"]
+    assert lat_ex.controls["Cn_beta"].value == fc10["Cn_beta"]
     _same_points(lat_ex.locus_plots["Cn_beta"].current.get_offsets(),
                  np.linalg.eigvals(fd.lateral(fc10).A), atol=1e-10)
-    locus = lat_ex.state["loci"]["Cl_beta"][0]
-    assert locus.label == fc10.label
+    assert lat_ex.state.loci["Cl_beta"][0].label == fc10.label
     assert "unstable: spiral" in lat_ex.summary()
     assert lat_ex.figure is fig
 
 
-# -- root locus ------------------------------------------------------------------------------
+# -- wiring: root locus -----------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def rl_ex():
@@ -314,7 +425,7 @@ def test_root_locus_critical_values_listed_and_marked(rl_ex, fc2):
     for name, w in rl_ex.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
     crit = loci.critical_values(fc2, "static_margin", (0.30, -0.05))
-    assert [c.value for c in rl_ex.state["critical"]] == pytest.approx([c.value for c in crit])
+    assert [c.value for c in rl_ex.state.critical] == pytest.approx([c.value for c in crit])
     html = rl_ex.critical_html.value
     assert "short period: critical damping at 0.0158 (pair becomes real)" in html  # Fig. 5.7
     assert "phugoid: stability boundary at 0.0000 (becomes unstable)" in html  # not 1e-17
@@ -329,25 +440,25 @@ def test_root_locus_critical_values_listed_and_marked(rl_ex, fc2):
 def test_root_locus_parameter_and_range(rl_ex, fc2):
     fig = rl_ex.figure
     rl_ex.controls["parameter"].value = "Cn_beta"
-    assert rl_ex.controls["range"].value == pytest.approx((-0.07, 0.69))
-    assert rl_ex.controls["value"].value == pytest.approx(0.15)
+    assert rl_ex.controls["range"].value == (-0.07, 0.69)
+    assert rl_ex.controls["value"].value == 0.15
     crit = loci.critical_values(fc2, "Cn_beta", (-0.07, 0.69), axis="lateral")
-    assert [c.value for c in rl_ex.state["critical"]] == pytest.approx([c.value for c in crit])
+    assert [c.value for c in rl_ex.state.critical] == pytest.approx([c.value for c in crit])
     assert "spiral: stability boundary at 0.6564" in rl_ex.summary()  # Fig. 5.12: ~0.6567
     rl_ex.controls["range"].value = (0.0, 0.4)
-    assert rl_ex.state["locus"].values[0] == pytest.approx(0.0)
-    assert rl_ex.state["locus"].values[-1] == pytest.approx(0.4)
-    assert rl_ex.controls["value"].max == pytest.approx(0.4)
+    assert rl_ex.state.locus.values[0] == 0.0 and rl_ex.state.locus.values[-1] == 0.4
+    assert _values(rl_ex.controls["value"])[-1] == 0.4
     rl_ex.controls["value"].value = 0.3
     _same_points(rl_ex.locus_plot.current.get_offsets(),
                  np.linalg.eigvals(fd.lateral(fc2.replace(Cn_beta=0.3)).A), atol=1e-10)
+    rl_ex.controls["range"].value = (0.2, 0.2)  # zero width: widened by one step
+    assert rl_ex.controls["range"].value == (0.2, 0.201)
     assert rl_ex.figure is fig
     rl_ex.controls["condition"].value = "7"
     fc7 = rl_ex.fc
-    assert fc7.number == "7" and rl_ex.state["locus"].label == fc7.label
-    assert rl_ex.controls["value"].value == pytest.approx(fc7["Cn_beta"])
-    _same_points(rl_ex.locus_plot.current.get_offsets(), np.linalg.eigvals(fd.lateral(fc7).A),
-                 atol=1e-10)
+    assert fc7.number == "7" and rl_ex.state.locus.label == fc7.label
+    assert rl_ex.controls["value"].value == pytest.approx(fc7["Cn_beta"], abs=5e-4)
+    assert rl_ex.state.params.value == rl_ex.controls["value"].value
 
 
 # -- arguments and the ipympl path ---------------------------------------------------------------
@@ -367,56 +478,41 @@ def test_bad_arguments_raise_input_error(make, message):
         make()
 
 
-@pytest.mark.filterwarnings("ignore::DeprecationWarning")  # ipympl's Toolbar and traitlets
-def test_ipympl_canvas_is_the_figure_widget():
+def test_an_off_grid_initial_value_is_exact():
+    ex = widgets.longitudinal_explorer("b747", condition=2, static_margin=0.1234)
+    try:
+        assert ex.controls["static_margin"].value == 0.1234
+        assert "static margin = 0.1234" in ex.summary()
+    finally:
+        ex.close()
+
+
+IPYMPL_SCRIPT = r"""
+import numpy as np, matplotlib.pyplot as plt
+from ipympl.backend_nbagg import Canvas
+import flightdyn as fd
+from flightdyn import response
+ex = fd.widgets.spring_mass_damper_explorer()
+canvas = ex.figure.canvas
+assert ex.backend == "ipympl" and isinstance(canvas, Canvas)
+assert canvas in ex.widget.children, "the canvas widget is in the box"
+assert canvas.header_visible is False and canvas.resizable is False
+assert ex._blit.full_draws == 1 and ex._blit.blits == 0   # a draw_idle request
+canvas.draw()                                             # the front end's draw
+ex.controls["zeta"].value = 0.5
+assert ex._blit.blits == 1, "a slider move blits"
+x, _ = response.spring_mass_damper_response(0.5, 1.0, ex.state.t)
+np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
+n = len(plt.get_fignums())
+ex.close()
+assert len(plt.get_fignums()) == n - 1, "close() releases the pyplot figure"
+print("ok")
+"""
+
+
+def test_ipympl_figure_is_made_the_documented_way():
     pytest.importorskip("ipympl")
-    from ipympl.backend_nbagg import Canvas
-    from matplotlib._pylab_helpers import Gcf
-
-    ex = widgets.spring_mass_damper_explorer(backend="ipympl")
-    try:
-        assert isinstance(ex.figure.canvas, Canvas)
-        # draws and explorer updates are serialised by the canvas's lock (JupyterLab
-        # may deliver slider messages and the canvas's draw requests on two threads)
-        canvas = ex.figure.canvas
-        assert ex._lock is canvas.draw_lock
-        canvas.syncing_data_url = False  # as if a front end had connected
-        with canvas.draw_lock:
-            worker = threading.Thread(target=canvas.draw)
-            worker.start()
-            worker.join(0.2)
-            assert worker.is_alive()  # waits for the lock
-        worker.join(10)
-        assert not worker.is_alive()
-        assert ex.figure.canvas in ex.widget.children[-2].children
-        assert not Gcf.figs  # not registered with pyplot: no double display, no leak
-        ex.controls["zeta"].value = 0.5
-        x, _ = response.spring_mass_damper_response(0.5, 1.0, ex.t)
-        np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
-        # frames go out through flightdyn._png (4x faster than matplotlib's encoding)
-        # and hold the canvas's pixels
-        from PIL import Image
-
-        canvas._png_is_old, canvas._force_full = True, True
-        frame = canvas.get_diff_image()
-        assert canvas._current_image_mode == "full"
-        np.testing.assert_array_equal(np.asarray(Image.open(io.BytesIO(frame))),
-                                      np.asarray(canvas.buffer_rgba()))
-    finally:
-        ex.close()
-
-
-def test_stale_echo_of_an_off_grid_initial_value_is_ignored():
-    """Found by the browser test: the slider starts at the condition's own static margin
-    0.22105 (off the 0.001 grid); the browser answers with 0.221 + noise, which can reach
-    the kernel after a notebook cell has set 0.01 and must not win."""
-    ex = widgets.longitudinal_explorer("b747", condition=2, backend="image")
-    try:
-        sm = ex.controls["static_margin"]
-        ex.controls["static_margin"].value = 0.01
-        sm.set_state({"value": 0.22100000000000009})  # the late copy of the first value
-        assert sm.value == 0.01 and ex.state["static_margin"] == pytest.approx(0.01)
-        sm.set_state({"value": 0.2})  # a real move by the user still works
-        assert ex.state["static_margin"] == pytest.approx(0.2)
-    finally:
-        ex.close()
+    env = dict(os.environ, MPLBACKEND="module://ipympl.backend_nbagg")
+    out = subprocess.run([sys.executable, "-c", IPYMPL_SCRIPT], capture_output=True,
+                         text=True, env=env, timeout=120)
+    assert out.returncode == 0 and out.stdout.strip().endswith("ok"), out.stderr[-2000:]
