@@ -1,52 +1,109 @@
 # Two commands do everything on a fresh machine with Python 3.11:
-#   make lab    set up .venv and open the notebooks in JupyterLab
-#   make test   set up .venv and run every test (lint, unit, nbval, browser)
-# Instructor's extra:
+#   make lab    set up .venv (the package + JupyterLab) and open the notebooks in JupyterLab
+#   make test   add the test tools and run every test: lint, unit, nbval, browser, the
+#               install-outside-the-repo test, the command line
+# Instructor's extras:
 #   make homework   write student versions of the homework to notebooks/homework/build/
+#   make notebooks  re-execute the section notebooks in place (review the diff, commit)
+#
+# Versions: the ranges are in pyproject.toml only; what gets installed is the exact tested set
+# in constraints/<stack>.txt. Stack "newest" lives in .venv, stack "oldest" in .venv-oldest.
+# `make test` tests the stacks in STACKS: on CI (CI=true) both, locally the newest only
+# (`make test STACKS="newest oldest"` for both).
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
+STACKS ?= $(if $(filter true 1 yes,$(CI)),newest oldest,newest)
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
+ARTIFACTS := test-artifacts
+
 VENV   := .venv
 PY     := $(VENV)/bin/python
-STAMP  := $(VENV)/.installed
-ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
+venv_newest := .venv
+venv_oldest := .venv-oldest
 
-.PHONY: setup lab test unit nbval browser homework notebooks bench clean
+# The browser test needs --browser once tests/browser/conftest.py defines it (without it
+# `pytest tests` leaves the browser test out); older trees ran it without the option.
+BROWSER_FLAG := $(shell grep -q -- '"--browser"' tests/browser/conftest.py 2>/dev/null && echo --browser)
+PYTEST := -m pytest -p no:cacheprovider -rs
+NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --ignore=notebooks/homework/build
 
-$(STAMP): requirements.txt requirements-dev.txt pyproject.toml
-	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r requirements.txt -r requirements-dev.txt
-	touch $(STAMP)
+.PHONY: setup lab test unit nbval browser install-test cli lint homework notebooks bench clean \
+        $(addprefix test-,newest oldest)
 
-setup: $(STAMP)
+# -- environments ---------------------------------------------------------------------------
+# <venv>/.lab: runtime + JupyterLab (make lab); <venv>/.test: + the test tools (make test).
+define venv_rule
+$(venv_$(1))/.lab: constraints/$(1).txt pyproject.toml
+	test -x $(venv_$(1))/bin/python || $(PYTHON) -m venv $(venv_$(1))
+	$(venv_$(1))/bin/python -m pip install --quiet --upgrade pip
+	$(venv_$(1))/bin/python -m pip install --quiet -c constraints/$(1).txt -e ".[lab]"
+	touch $$@
+
+$(venv_$(1))/.test: constraints/$(1).txt pyproject.toml
+	test -x $(venv_$(1))/bin/python || $(PYTHON) -m venv $(venv_$(1))
+	$(venv_$(1))/bin/python -m pip install --quiet --upgrade pip
+	$(venv_$(1))/bin/python -m pip install --quiet -c constraints/$(1).txt -e ".[lab,test]"
+	touch $$@ $(venv_$(1))/.lab
+endef
+$(eval $(call venv_rule,newest))
+$(eval $(call venv_rule,oldest))
+
+setup: $(VENV)/.test
 
 # One BLAS thread: the plants are 4x4, and waking BLAS threads costs more than the
 # arithmetic (a slider redraw measured about twice as fast in the kernel this way).
-lab: setup
+lab: $(VENV)/.lab
 	OPENBLAS_NUM_THREADS=1 $(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG)
 
-test: setup
+# -- tests ----------------------------------------------------------------------------------
+# Per stack: unit tests + nbval in one pytest run, the browser test, the wheel installed
+# outside the repository, the command line. Lint once (one ruff version in both stacks).
+test: lint $(addprefix test-,$(STACKS))
+	@echo "make test: passed on stack(s): $(STACKS)"
+
+lint: $(VENV)/.test
 	$(VENV)/bin/ruff check flightdyn tests benchmarks tools
-	$(PY) -m pytest -p no:cacheprovider -rs tests notebooks \
-	    --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg \
-	    --ignore=notebooks/homework/build
-	$(PY) -m flightdyn modes b747 --condition 2 --axis lateral
 
-unit: setup
-	$(PY) -m pytest tests
+define test_rule
+test-$(1): $(venv_$(1))/.test
+	@echo "== stack $(1): $$$$($(venv_$(1))/bin/python -c 'import sys, numpy, scipy, matplotlib, ipympl, ipywidgets, jupyterlab; print(sys.version.split()[0], *(m.__name__ + " " + m.__version__ for m in (numpy, scipy, matplotlib, ipympl, ipywidgets, jupyterlab)))')"
+	mkdir -p $(ARTIFACTS)/$(1)
+	$(venv_$(1))/bin/python $(PYTEST) tests notebooks --ignore=tests/browser $(NBVAL) \
+	    --junitxml=$(ARTIFACTS)/$(1)/unit-nbval.xml
+	$(venv_$(1))/bin/python $(PYTEST) tests/browser $(BROWSER_FLAG) \
+	    --junitxml=$(ARTIFACTS)/$(1)/browser.xml
+	FLIGHTDYN_INSTALL_TEST=constraints/$(1).txt $(venv_$(1))/bin/python $(PYTEST) \
+	    tests/test_install.py --junitxml=$(ARTIFACTS)/$(1)/install.xml
+	mkdir -p $(ARTIFACTS) && cd $(ARTIFACTS) && $(CURDIR)/$(venv_$(1))/bin/python -m flightdyn modes b747 --condition 2 --axis lateral
+endef
+$(eval $(call test_rule,newest))
+$(eval $(call test_rule,oldest))
 
-nbval: setup
-	$(PY) -m pytest --nbval notebooks --nbval-sanitize-with tests/nbval_sanitize.cfg \
-	    --ignore=notebooks/homework/build
+# the parts one at a time (newest stack)
+unit: $(VENV)/.test
+	$(PY) $(PYTEST) tests --ignore=tests/browser
 
-notebooks: setup
+nbval: $(VENV)/.test
+	$(PY) $(PYTEST) notebooks $(NBVAL)
+
+browser: $(VENV)/.test
+	$(PY) $(PYTEST) tests/browser $(BROWSER_FLAG)
+
+install-test: $(VENV)/.test
+	FLIGHTDYN_INSTALL_TEST=constraints/newest.txt $(PY) $(PYTEST) tests/test_install.py
+
+cli: $(VENV)/.lab
+	mkdir -p $(ARTIFACTS) && cd $(ARTIFACTS) && $(CURDIR)/$(PY) -m flightdyn modes b747 --condition 2 --axis lateral
+
+# -- instructor's extras --------------------------------------------------------------------
+notebooks: $(VENV)/.test
 	$(PY) tools/execute_notebooks.py
 
-homework: setup
+homework: $(VENV)/.test
 	$(PY) tools/make_homework.py
 
-bench: setup
+bench: $(VENV)/.test
 	for f in benchmarks/bench_*.py; do $(PY) $$f || exit 1; done
 
 clean:
-	rm -rf $(VENV) notebooks/homework/build test-artifacts
+	rm -rf $(venv_newest) $(venv_oldest) notebooks/homework/build $(ARTIFACTS)
