@@ -34,6 +34,22 @@ from .approximations import (
     spiral_approximation,
 )
 from .atmosphere import G0, Atmosphere, atmosphere
+from .control import (
+    WASHOUT,
+    FrequencyResponse,
+    TransferFunction,
+    closed_loop_modes,
+    doublet_response,
+    feedback,
+    frequency_response,
+    gain_critical_values,
+    gain_for_damping,
+    gain_locus,
+    pulse_response,
+    short_period_plant,
+    step_response,
+    transfer_function,
+)
 from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
 from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant
@@ -127,6 +143,11 @@ __all__ = [
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values",
     # flight paths: where the airplane goes in each mode
     "FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES",
+    # control inputs, transfer functions, feedback
+    "TransferFunction", "FrequencyResponse", "transfer_function", "frequency_response",
+    "step_response", "pulse_response", "doublet_response", "feedback", "gain_locus",
+    "gain_critical_values", "gain_for_damping", "closed_loop_modes", "short_period_plant",
+    "WASHOUT",
     # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
     "plotting", "widgets",
     # text output
