@@ -50,12 +50,20 @@ from .control import (
     step_response,
     transfer_function,
 )
-from .derivatives import DERIVATIVE_UNITS, Derivatives, dimensional_derivatives
+from .derivatives import DERIVATIVE_UNITS, Derivatives, as_derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
 from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant
 from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
 from .modal import (
+    NEUTRAL_TOL,
+    PAIR_RTOL,
     Mode,
+    classify_roots,
+    find_mode,
+    mode_roots,
+    mode_vector,
+    neutral_modes,
+    unstable_modes,
     characteristic_polynomial,
     cycles_to_damp,
     damping_case,
@@ -97,7 +105,10 @@ from .response import (
     unit_perturbation,
 )
 from .statespace import (
+    STATE_ALIASES,
     StateSpace,
+    as_state_space,
+    state_conversion,
     lateral,
     lateral_implicit,
     longitudinal,
@@ -123,13 +134,16 @@ __all__ = [
     "COEFFICIENTS", "LONGITUDINAL_COEFFICIENTS", "LATERAL_COEFFICIENTS",
     "Aircraft", "FlightCondition", "available_aircraft", "load_aircraft",
     # derivatives and plants
-    "DERIVATIVE_UNITS", "Derivatives", "dimensional_derivatives",
+    "DERIVATIVE_UNITS", "Derivatives", "dimensional_derivatives", "as_derivatives",
     "StateSpace", "longitudinal", "lateral", "longitudinal_implicit", "lateral_implicit",
     "spring_mass_damper",
     # modes
     "Mode", "modes", "mode_from_eigenvalue", "characteristic_polynomial", "eigen",
     "damping_ratio_and_frequency", "second_order_roots", "period", "time_to_damp",
     "cycles_to_damp", "damping_case",
+    "classify_roots", "PAIR_RTOL", "NEUTRAL_TOL", "mode_roots", "unstable_modes",
+    "neutral_modes", "find_mode", "mode_vector",
+    "STATE_ALIASES", "state_conversion", "as_state_space",
     # approximations
     "Approximation", "Comparison", "short_period_approximation", "phugoid_approximation",
     "lanchester_phugoid", "roll_approximation", "spiral_approximation",

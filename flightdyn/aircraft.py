@@ -91,8 +91,14 @@ def _number(value, where: str) -> float:
 class FlightCondition:
     """One flight condition of one aircraft: geometry, mass, trim and coefficients.
 
-    Level flight in stability axes (Theta0 = 0). Instances are immutable; use
-    :meth:`replace` or :meth:`with_static_margin` for a modified copy.
+    Steady straight flight in stability axes: level (Theta0 = 0, the tables) or a
+    climb/descent at flight-path angle ``theta0`` (set with ``replace(theta0=...)``).
+    Instances are immutable; use :meth:`replace` or :meth:`with_static_margin` for a
+    modified copy. Every derived quantity (rho, u0, Q, mass, mu, static margin and
+    the trim C_L) is computed from the fields, so after any ``replace`` it describes
+    the new condition. The other coefficients are the tabulated values of this
+    condition and are held fixed by ``replace(mach=...)`` etc.: a what-if, not a
+    new row of Tables 5.3/5.4.
 
     Attributes
     ----------
@@ -107,8 +113,8 @@ class FlightCondition:
     mach : float
         Flight Mach number [-].
     alpha : float
-        Trim angle of attack to the fuselage reference line [deg] (not used by the
-        dynamics: stability axes).
+        Trim angle of attack to the fuselage reference line [deg], as tabulated (not
+        used by the dynamics: stability axes; not updated by ``replace``).
     W : float
         Weight [lbf].
     Iy, Ix, Iz, Ixz : float
@@ -117,9 +123,11 @@ class FlightCondition:
         Wing area [ft^2], mean aerodynamic chord [ft], span [ft].
     coefficients : Mapping[str, float]
         Dimensionless coefficients by the names in :data:`COEFFICIENTS`. ``CL`` is
-        the trim value W/(Q S) computed from the atmosphere (the tables round it).
+        always the trim value :attr:`CL_trim` = W cos(Theta0) / (Q S) of this
+        condition, computed (the tables round it); it cannot be set by ``replace``.
     CL_table : float
-        C_L as printed in the data file [-].
+        C_L as printed in the data file [-]; only used for the load-time check that
+        the table agrees with the trim value within 1 %.
     source : str
         Path of the data file this condition came from.
     aircraft_class : str
@@ -149,12 +157,31 @@ class FlightCondition:
     coefficients: Mapping[str, float]
     CL_table: float
     source: str = ""
-    theta0: float = field(default=0.0)
+    theta0: float = field(default=0.0)  # Theta0 = flight-path angle [rad], climb > 0
     aircraft_class: str = ""
     category: str = ""
     category_reason: str = ""
 
+    def __post_init__(self):
+        # the trim lift coefficient follows the condition it belongs to (issue 10 item 1)
+        trim = _trim_CL(self)
+        if trim is not None:
+            coefficients = dict(self.coefficients)
+            coefficients["CL"] = trim
+            object.__setattr__(self, "coefficients", MappingProxyType(coefficients))
+
     # -- derived flight state -------------------------------------------------
+    @property
+    def CL_trim(self) -> float:
+        """Trim lift coefficient W cos(Theta0) / (Q S) [-] (lift balances the weight
+        component normal to the flight path; W/(QS) in level flight)."""
+        return self.W * math.cos(self.theta0) / (self.Q * self.S)
+
+    @property
+    def gamma(self) -> float:
+        """Flight-path angle [rad] (= Theta0 in stability axes)."""
+        return self.theta0
+
     @property
     def rho(self) -> float:
         """Air density [slug/ft^3]."""
@@ -209,17 +236,39 @@ class FlightCondition:
     def replace(self, **changes: float) -> FlightCondition:
         """A copy with coefficients (by name) or fields (mach, altitude, W, ...) changed.
 
+        Every derived quantity (u0, Q, mass, mu, static margin, trim C_L) then
+        describes the new condition; the other coefficients keep their values.
+
+        Parameters
+        ----------
+        **changes : float
+            Coefficients by name (except ``CL``), or the fields ``altitude`` [ft],
+            ``mach`` [-], ``W`` [lbf], ``Iy``, ``Ix``, ``Iz``, ``Ixz`` [slug ft^2],
+            ``S`` [ft^2], ``cbar``, ``b`` [ft], ``theta0`` [rad] (flight-path angle
+            of a steady climb, > 0, or descent, < 0; |theta0| < pi/2).
+
         Raises
         ------
         InputError
-            For an unknown name or a non-physical value.
+            For an unknown name, a non-physical value, or ``CL``: the trim C_L is
+            W cos(Theta0)/(QS) of the condition; change W, mach, altitude or theta0.
         """
         coefficients = dict(self.coefficients)
         fields = {}
         for name, value in changes.items():
             where = f"{self.label}: {name}"
+            if name == "CL":
+                raise InputError(
+                    f"{where}: the lift coefficient is the trim value W cos(theta0)/(Q S) "
+                    f"= {self.CL_trim:.4f} of the condition, not a free coefficient; "
+                    "change W, mach, altitude or theta0 instead")
             if name in COEFFICIENTS:
                 coefficients[name] = number(value, where)
+            elif name == "theta0":
+                fields[name] = number(value, where)
+                if not abs(fields[name]) < math.pi / 2:
+                    raise InputError(f"{where}: the flight-path angle must be within "
+                                     f"(-pi/2, pi/2) rad, got {value!r}")
             elif name in ("altitude", "mach", "W", "Iy", "Ix", "Iz", "Ixz", "S", "cbar", "b"):
                 fields[name] = number(value, where)
             else:
@@ -249,6 +298,16 @@ def _unknown(name: str, what: str) -> str:
     close = difflib.get_close_matches(str(name), COEFFICIENTS + ("static_margin",), n=1)
     hint = f" (did you mean {close[0]!r}?)" if close else ""
     return f"unknown {what} {name!r}{hint}"
+
+
+def _trim_CL(fc: FlightCondition) -> float | None:
+    """W cos(Theta0)/(Q S), or None where it cannot be formed (caught by _check_physical)."""
+    try:
+        if not (fc.mach > 0 and fc.S > 0 and 0.0 <= fc.altitude <= MAX_ALTITUDE):
+            return None
+        return fc.CL_trim
+    except (TypeError, ValueError, ArithmeticError):
+        return None
 
 
 def _check_physical(fc: FlightCondition) -> None:
@@ -486,14 +545,13 @@ def load_aircraft(name_or_path: str | Path, path: str | Path | None = None) -> A
             category=category, category_reason=reason, **values, **geo,
         )
         _check_physical(fc)
-        trim = fc.W / (fc.Q * fc.S)  # level-flight trim lift coefficient
+        trim = fc.CL_trim  # level-flight trim lift coefficient W/(QS) (theta0 = 0)
         if abs(trim - fc.CL_table) > _CL_TOLERANCE * trim:
             warnings.warn(
                 f"{where}: tabulated CL = {fc.CL_table} differs from the trim value "
                 f"W/(QS) = {trim:.4f} by more than {_CL_TOLERANCE:.0%}; using the trim value",
                 stacklevel=2,
             )
-        coeffs["CL"] = trim
         loaded[str(label)] = fc
     return Aircraft(name=name, source=src, conditions=MappingProxyType(loaded),
                     aircraft_class=aircraft_class)

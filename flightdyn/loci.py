@@ -51,7 +51,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ._checks import readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
@@ -67,8 +66,9 @@ from .statespace import (
 
 __all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "PARAMETERS"]
 
-#: Names accepted as ``parameter``: every coefficient and the static margin.
-PARAMETERS = COEFFICIENTS + ("static_margin",)
+#: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
+#: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
+PARAMETERS = tuple(c for c in COEFFICIENTS if c != "CL") + ("static_margin",)
 _AXES = ("longitudinal", "lateral")
 _N = 4  # states of both aircraft plants
 _PERMS = np.array(list(itertools.permutations(range(_N))))  # (24, 4)
@@ -211,8 +211,10 @@ def _check_parameter(parameter, axis) -> None:
             lower = {p.lower(): p for p in PARAMETERS}
             close = [lower[str(parameter).lower()]] if str(parameter).lower() in lower else []
         hint = f" (did you mean {close[0]!r}?)" if close else ""
-        raise InputError(f"parameter: unknown coefficient {parameter!r}{hint}; expected a "
-                         "name in flightdyn.COEFFICIENTS or 'static_margin'")
+        why = (" (the trim C_L = W cos(theta0)/(QS) follows the condition: sweep W, "
+               "or change mach/altitude with fc.replace)") if parameter == "CL" else ""
+        raise InputError(f"parameter: unknown coefficient {parameter!r}{hint}{why}; expected "
+                         "a name in flightdyn.loci.PARAMETERS")
     lateral_param = parameter in LATERAL_COEFFICIENTS
     if lateral_param != (axis == "lateral"):
         other = "lateral" if lateral_param else "longitudinal"
@@ -622,6 +624,8 @@ _FUNCTIONS = {"coalescence": _discriminant, "real": _constant_coefficient, "pair
 
 
 def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
+    from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
+
     events = _events(la, lb)
     if not events:
         return []

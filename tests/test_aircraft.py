@@ -181,3 +181,59 @@ def test_condition_is_immutable(fc2):
     with pytest.raises(TypeError):
         fc2.coefficients["CL"] = 1.0
     assert math.isclose(fc2["CL"], 1.1076, abs_tol=1e-4)
+
+
+# --- what-ifs: every derived quantity follows the condition (issue 10 items 1, 10) ------------
+
+R0 = 20_855_531.0  # earth radius of the 1976 standard atmosphere [ft]
+
+
+def isa(z):
+    """1976 standard atmosphere below 36,089 ft, written out here: (rho, a) at geometric
+    altitude z [ft] (T0 = 518.67 R, lapse 0.00356616 R/ft, p0 = 2116.22 lbf/ft^2,
+    R = 1716.49 ft lbf/(slug R), gamma = 1.4, g0 = 32.174 ft/s^2)."""
+    h = R0 * z / (R0 + z)  # geopotential altitude
+    T = 518.67 - 0.00356616 * h
+    p = 2116.22 * (T / 518.67) ** (32.174 / (1716.49 * 0.00356616))
+    return p / (1716.49 * T), math.sqrt(1.4 * 1716.49 * T)
+
+
+@pytest.mark.parametrize("change", [{"mach": 0.3}, {"altitude": 20000.0}, {"W": 450000.0},
+                                    {"mach": 0.4, "altitude": 10000.0, "W": 600000.0}])
+def test_replace_recomputes_trim_cl_and_the_flight_state(fc2, change):
+    # condition 2 of Table 5.3: W = 564,032 lbf, S = 5500 ft^2, M = 0.25, h = 0
+    W = change.get("W", 564032.0)
+    M = change.get("mach", 0.25)
+    rho, a = isa(change.get("altitude", 0.0))
+    u0 = M * a
+    Q = 0.5 * rho * u0**2
+    fc = fc2.replace(**change)
+    assert fc.u0 == pytest.approx(u0, rel=2e-5)
+    assert fc.Q == pytest.approx(Q, rel=5e-5)
+    assert fc.mass == pytest.approx(W / 32.174, rel=1e-12)
+    assert fc["CL"] == pytest.approx(W / (Q * 5500.0), rel=5e-5)  # trim C_L = W/(QS)
+    assert fc.coefficients["CL"] == fc.CL_trim == fc["CL"]
+    assert fc.static_margin == pytest.approx(1.26 / 5.70)
+    assert fc.CL_table == 1.11  # the table value is only for the load-time check
+
+
+def test_mach_0_3_is_the_issue_example(fc2):
+    # issue 10: fc.replace(mach=0.3)["CL"] stayed 1.1076 while W/(QS) is 0.769
+    assert fc2["CL"] == pytest.approx(1.1076, abs=1e-4)
+    assert fc2.replace(mach=0.3)["CL"] == pytest.approx(0.769, abs=5e-4)
+    assert fc2.replace(mach=0.3).replace(mach=0.25)["CL"] == pytest.approx(fc2["CL"])
+
+
+def test_replace_cl_is_refused_with_an_explanation(fc2):
+    with pytest.raises(fd.InputError, match="CL.*trim value W cos\\(theta0\\)/\\(Q S\\)"):
+        fc2.replace(CL=1.2)
+
+
+def test_climb_angle_sets_trim_cl_w_cos_gamma(fc2):
+    gamma = math.radians(3.0)
+    fc = fc2.replace(theta0=gamma)
+    assert fc.theta0 == fc.gamma == gamma
+    assert fc["CL"] == pytest.approx(564032.0 * math.cos(gamma) / (fc2.Q * 5500.0), rel=1e-12)
+    for bad in (2.0, -1.6, "x"):
+        with pytest.raises(fd.InputError, match="theta0"):
+            fc2.replace(theta0=bad)

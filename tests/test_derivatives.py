@@ -1,3 +1,5 @@
+import math
+
 import pytest
 
 import flightdyn as fd
@@ -78,3 +80,33 @@ def test_control_derivatives_signs(b747):
 def test_units_are_documented_for_every_derivative(d2):
     names = set(d2.as_dict()) - {"u0", "g0", "theta0"}
     assert names == set(fd.DERIVATIVE_UNITS)
+
+
+@pytest.mark.parametrize("change", [{"mach": 0.3}, {"altitude": 20000.0}, {"W": 450000.0}])
+def test_what_if_derivatives_follow_the_new_trim(fc2, change):
+    # issue 10 item 1: Table 5.1 / Eq. (5.74) by hand from the condition-2 coefficients
+    # (C_D = 0.102, C_D_alpha = 0.66, C_L_M = C_D_M = 0), with the new Q, u0, m and
+    # C_L = W/(QS) (no Mach terms at condition 2)
+    fc = fc2.replace(**change)
+    Q, S, u0, m = fc.Q, 5500.0, fc.u0, change.get("W", 564032.0) / 32.174
+    CL = m * 32.174 / (Q * S)
+    d = fd.dimensional_derivatives(fc)
+    k = Q * S / (m * u0)
+    assert d.Z_u == pytest.approx(-k * 2.0 * CL, rel=1e-12)  # Eq. (5.74) = -2 g0/u0
+    assert d.Z_u == pytest.approx(-2.0 * 32.174 / u0, rel=1e-12)
+    assert d.X_w == pytest.approx(k * (CL - 0.66), rel=1e-12)  # Table 5.1
+    assert d.X_u == pytest.approx(-k * 2.0 * 0.102, rel=1e-12)  # Eq. (5.75)
+    # Lanchester (5.76): zeta = C_D / (sqrt 2 C_L) with the new C_L
+    lan = fd.lanchester_phugoid(fc)
+    assert lan.zeta == pytest.approx(0.102 / (math.sqrt(2.0) * CL), rel=1e-12)
+    assert lan.wn == pytest.approx(math.sqrt(2.0) * 32.174 / u0, rel=1e-12)
+
+
+def test_as_derivatives_coerces_or_names_the_argument(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    assert fd.as_derivatives(d) is d
+    assert fd.as_derivatives(fc2) == d
+    with pytest.raises(fd.InputError, match="^fc: expected a FlightCondition or Derivatives"):
+        fd.as_derivatives(3)
+    with pytest.raises(fd.InputError, match="^fc: expected a FlightCondition"):
+        fd.dimensional_derivatives(d)

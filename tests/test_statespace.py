@@ -1,3 +1,5 @@
+import math
+
 import numpy as np
 import pytest
 
@@ -147,3 +149,28 @@ def test_spring_mass_damper_eq_5_29():
     np.testing.assert_allclose(s.B, [[0], [0.25]])
     with pytest.raises(fd.InputError, match="wn"):
         fd.spring_mass_damper(zeta=0.3, wn=0.0)
+
+
+def test_climb_angle_enters_the_plant_eq_5_41_5_82(fc2):
+    # issue 10 item 10: Theta0 = 3 deg climb. Hand computation of the entries that
+    # carry Theta0 (Eq. 5.41 solved by Eq. 5.44; Eq. 5.85), with C_L = W cos(Theta0)/(QS)
+    th = math.radians(3.0)
+    fc = fc2.replace(theta0=th)
+    d = fd.dimensional_derivatives(fc)
+    assert d.theta0 == th
+    A = fd.longitudinal(fc).A
+    g = 32.174
+    k = 1.0 - d.Z_wdot
+    assert A[0, 3] == pytest.approx(-g * math.cos(th), rel=1e-12)
+    assert A[1, 3] == pytest.approx(-g * math.sin(th) / k, rel=1e-12)
+    assert A[2, 3] == pytest.approx(d.M_wdot * (-g * math.sin(th)) / k, rel=1e-12)
+    # Z_u = -(QS/(m u0)) 2 C_L (Eq. 5.74, C_L_M = 0) with the climb C_L
+    QS = fc.Q * fc.S
+    assert d.Z_u == pytest.approx(-QS / (fc.mass * fc.u0) * 2 * 564032.0 * math.cos(th) / QS)
+    # level flight: the sin terms vanish
+    assert fd.longitudinal(fc2).A[1, 3] == 0.0
+    assert fd.lateral(fc).A[0, 2] == pytest.approx(g * math.cos(th), rel=1e-12)  # Eq. (5.85)
+    # the approximate form (5.47) carries the same Theta0 terms (M row: -M_wdot g sin)
+    Aa = fd.longitudinal(fc, exact=False).A
+    assert Aa[1, 3] == pytest.approx(-g * math.sin(th))
+    assert Aa[2, 3] == pytest.approx(-d.M_wdot * g * math.sin(th))
