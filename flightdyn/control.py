@@ -27,8 +27,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal
-from scipy.optimize import brentq, linear_sum_assignment
 
 from ._checks import number, readonly
 from .approximations import short_period_approximation
@@ -241,6 +239,8 @@ def transfer_function(plant: StateSpace, input: str, output: str) -> TransferFun
     j = _input(sys, input)
     _, c, unit = _output(sys, output)
     C = c[None, :]
+    import scipy.signal  # deferred: `import flightdyn` stays light
+
     num, den = scipy.signal.ss2tf(sys.A, sys.B, C, np.zeros((1, sys.B.shape[1])), input=j)
     num, den = np.asarray(num[0], dtype=float), np.asarray(den, dtype=float)
     den = den / den[0]  # monic: det(sI - A)
@@ -332,6 +332,8 @@ def frequency_response(tf: TransferFunction, w) -> FrequencyResponse:
         raise InputError("w: frequencies must be finite and positive [rad/s]")
     if w.size > 1 and np.any(np.diff(w) <= 0):
         raise InputError("w: frequencies must be strictly increasing")
+    import scipy.signal  # deferred: `import flightdyn` stays light
+
     _, h = scipy.signal.freqs(tf.num, tf.den, worN=w)
     with np.errstate(divide="ignore"):
         mag = 20.0 * np.log10(np.abs(h))  # [dB]
@@ -492,6 +494,8 @@ def _track(raw: np.ndarray, first: np.ndarray) -> np.ndarray:
     consecutive points, ``scipy.optimize.linear_sum_assignment``); column order at the
     first point follows ``first``."""
     out = np.empty_like(raw)
+    from scipy.optimize import linear_sum_assignment  # deferred: `import flightdyn` stays light
+
     prev = first
     for i in range(raw.shape[0]):
         cost = np.abs(prev[:, None] - raw[i][None, :]) ** 2
@@ -554,6 +558,8 @@ def _locus_arrays(sys, A0, dA, g):
     first_roots, first_names = _named_open_loop(sys, A0)
     # order the first point like the open-loop roots at K = 0 (or the nearest gain)
     lam0 = np.linalg.eigvals(A0 + g[0] * dA).astype(complex)
+    from scipy.optimize import linear_sum_assignment  # deferred: `import flightdyn` stays light
+
     _, col = linear_sum_assignment(np.abs(first_roots[:, None] - lam0[None, :]) ** 2)
     lam = _track(raw, lam0[col])
     osc, _ = classify_roots(lam)  # the package's one test of "complex"
@@ -655,6 +661,8 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
 
     def roots(K):
         return np.linalg.eigvals(A0 + K * dA).astype(complex)
+
+    from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
 
     found = []
     for i in range(len(g) - 1):
@@ -797,6 +805,8 @@ def gain_for_damping(plant: StateSpace, bounds, mode: str = "dutch roll",
         near = r[np.argmin(np.abs(r - prev))]
         near = near.conjugate() if near.imag < 0 else near
         return margin(complex(near))
+
+    from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
 
     return float(brentq(f, g[i - 1], g[i], xtol=1e-10))
 

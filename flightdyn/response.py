@@ -37,7 +37,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from ._checks import number, readonly
 from .errors import InputError
@@ -150,6 +149,8 @@ def _binary_powers(A: np.ndarray, h: float, q: np.ndarray, V: np.ndarray) -> np.
     qmax = int(q.max()) if q.size else 0
     if qmax == 0:
         return out
+    import scipy.linalg  # deferred: `import flightdyn` stays light
+
     PT = np.ascontiguousarray(scipy.linalg.expm(A * h).T)  # (e^{A h})^T
     nbits = qmax.bit_length()
     for j in range(nbits):
@@ -196,6 +197,8 @@ def _free(A: np.ndarray, x0: np.ndarray, t: np.ndarray) -> np.ndarray:
     # uniform grid: doubling, X[f:f+m] = e^{A f dt} X[0:m]
     X = np.empty((N, n))
     X[0] = x0
+    import scipy.linalg  # deferred: `import flightdyn` stays light
+
     PT = np.ascontiguousarray(scipy.linalg.expm(A * dt).T)  # (e^{A dt})^T
     filled = 1
     while filled < N:
@@ -371,6 +374,8 @@ def _zoh(A: np.ndarray, B: np.ndarray, dt) -> tuple[np.ndarray, np.ndarray]:
 
     ``dt`` a float gives (n, n), (n, m); an array (K,) of steps gives stacks.
     """
+    import scipy.linalg  # deferred: `import flightdyn` stays light
+
     n, m = B.shape
     M = np.zeros((n + m, n + m))
     M[:n, :n] = A
