@@ -53,6 +53,19 @@ from .control import (
 from .derivatives import DERIVATIVE_UNITS, Derivatives, as_derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
 from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant
+from .flying_qualities import (
+    BEYOND_LEVEL_3,
+    Criterion,
+    FlyingQualities,
+    LevelBoundary,
+    LevelMap,
+    flying_qualities,
+    flying_qualities_map,
+    format_criteria_table,
+    level_boundaries,
+    load_criteria,
+    rate_mode,
+)
 from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
 from .modal import (
     NEUTRAL_TOL,
@@ -155,6 +168,10 @@ __all__ = [
     "Phasor", "phasor", "lag_deg",
     # parameter loci
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values",
+    # flying qualities (MIL-F-8785C levels)
+    "flying_qualities", "flying_qualities_map", "level_boundaries", "rate_mode",
+    "load_criteria", "format_criteria_table", "FlyingQualities", "Criterion", "LevelMap",
+    "LevelBoundary", "BEYOND_LEVEL_3",
     # flight paths: where the airplane goes in each mode
     "FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES",
     # control inputs, transfer functions, feedback

@@ -1,0 +1,1147 @@
+"""Flying qualities: MIL-F-8785C Levels 1-3 of every mode of a flight condition.
+
+The notes close Section 5.3.5 with "compromise is required" between dihedral effect
+and weathercock stability. The yardstick for "good enough" is the flying-qualities
+specification MIL-F-8785C: for each mode, limits on its damping, frequency, time
+constant or time to double amplitude, per aircraft class (III: large, heavy) and
+flight-phase category (A: non-terminal, precise; B: non-terminal, gradual; C:
+terminal). Level 1 is clearly adequate, Level 2 adequate with more pilot workload,
+Level 3 controllable; worse than that is reported as "beyond Level 3".
+
+The limits are data (``flightdyn/data/mil_f_8785c.toml``, with the paragraph or
+table of the specification and the transcription caveats); this module only
+evaluates them. Compute only: no matplotlib (plots are in :mod:`flightdyn.plot_levels`).
+
+Quantities rated (mode: quantity [unit])
+-----------------------------------------
+* short period: ``zeta`` [-], ``CAP`` = omega_sp^2 / (n/alpha) [1/(g s^2)] with
+  n/alpha = Q S C_L_alpha / W [g/rad], ``wn`` = omega_sp [rad/s];
+* phugoid: ``zeta`` [-], ``t_double`` [s] (time to double amplitude, infinite if stable);
+* dutch roll: ``zeta`` [-], ``zeta_wn`` = zeta omega_n [rad/s], ``wn`` [rad/s];
+* roll: ``tau`` = -1/lambda_R [s] (infinite if not stable);
+* spiral: ``t_double`` [s] (infinite if stable or neutral).
+
+Rules where a mode does not have the character its criterion assumes
+----------------------------------------------------------------------
+(documented here and in :func:`flying_qualities`; the specification is silent.)
+
+* A second-order mode (short period, phugoid, Dutch roll) is rated from its two roots
+  lambda_1, lambda_2 as the equivalent second-order system
+  lambda^2 - (lambda_1 + lambda_2) lambda + lambda_1 lambda_2 = 0 (Eq. 5.10):
+  omega_n = sqrt(lambda_1 lambda_2), zeta omega_n = -(lambda_1 + lambda_2)/2. For a
+  complex pair this is the usual omega_n, zeta (Eqs. 5.55-5.56); for two stable real
+  roots it gives zeta >= 1 (continuous through critical damping). So a **phugoid or
+  Dutch roll split into two stable real roots** meets the damping criteria, and is
+  rated on its other criteria (omega_n for the Dutch roll).
+* Two real roots of opposite sign (lambda_1 lambda_2 <= 0) have no omega_n, and zeta is
+  taken as -inf: the **short period** or **Dutch roll** is then beyond Level 3; the
+  **phugoid** (a tuck mode, condition 7) is rated on its time to double amplitude
+  (Level 3 if at least 55 s, else beyond Level 3).
+* A mode left with a single real root (the short period and phugoid when a third
+  oscillatory mode takes their partners, Fig. 5.7) is rated as a double root at lambda.
+* A coupled **roll-spiral** oscillation (no separate roll and spiral roots) rates both
+  the roll and the spiral entries Level 3 if it is stable and beyond Level 3 if not
+  (MIL-F-8785C 3.3.1.4 does not permit it at Level 1 for Class III; our rule).
+* An unstable or neutral roll root has tau_R = inf: beyond Level 3. A stable or neutral
+  spiral has an infinite time to double: Level 1.
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import math
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from ._checks import readonly
+from .aircraft import DATA_DIR, LATERAL_COEFFICIENTS, FlightCondition
+from .errors import DataError, InputError
+from .loci import PARAMETERS
+from .modal import PAIR_RTOL, classify_roots, modes
+from .statespace import lateral, longitudinal
+
+__all__ = [
+    "MODES",
+    "LONGITUDINAL_MODES",
+    "LATERAL_MODES",
+    "CATEGORIES",
+    "BEYOND_LEVEL_3",
+    "CRITERIA_FILE",
+    "Limits",
+    "CriterionSpec",
+    "Specification",
+    "Criterion",
+    "FlyingQualities",
+    "LevelMap",
+    "LevelBoundary",
+    "load_criteria",
+    "flying_qualities",
+    "flying_qualities_map",
+    "level_boundaries",
+    "level_name",
+    "rate_mode",
+    "format_criteria_table",
+    "format_level_table",
+    "n_alpha",
+]
+
+#: The modes rated, in table order.
+MODES = ("short period", "phugoid", "dutch roll", "roll", "spiral")
+LONGITUDINAL_MODES = MODES[:2]
+LATERAL_MODES = MODES[2:]
+#: Flight-phase categories of MIL-F-8785C.
+CATEGORIES = ("A", "B", "C")
+#: The level number used for "beyond Level 3" (worse than every Level 3 limit).
+BEYOND_LEVEL_3 = 4
+#: The criteria file read by default.
+CRITERIA_FILE = DATA_DIR / "mil_f_8785c.toml"
+
+_LN2 = math.log(2.0)
+_QUANTITIES = {
+    "short period": ("zeta", "CAP", "wn"),
+    "phugoid": ("zeta", "t_double"),
+    "dutch roll": ("zeta", "zeta_wn", "wn"),
+    "roll": ("tau",),
+    "spiral": ("t_double",),
+}
+_XTOL = 1e-10  # as flightdyn.critical_values: absolute tolerance of refined values
+_MAX_DEPTH = 8
+_SUBDIVIDE = 8
+
+
+def level_name(level: int) -> str:
+    """'Level 1', 'Level 2', 'Level 3' or 'beyond Level 3'."""
+    return "beyond Level 3" if level >= BEYOND_LEVEL_3 else f"Level {int(level)}"
+
+
+# -- the criteria file ----------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Limits:
+    """The limits of one criterion for one class and category.
+
+    Attributes
+    ----------
+    levels : tuple of (float, float)
+        (min, max) for Levels 1, 2, 3 [unit of the criterion]; the value must lie in
+        [min, max] (inclusive). -inf / inf: no limit on that side.
+    confirmed : bool
+        False where public transcriptions of the specification could not confirm it.
+    note : str
+    """
+
+    levels: tuple[tuple[float, float], ...]
+    confirmed: bool = True
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class CriterionSpec:
+    """One criterion as read from the criteria file.
+
+    Attributes
+    ----------
+    key : str
+        Its name in the file, e.g. ``'dutch_roll_zeta_wn'``.
+    mode, quantity, unit, source, note : str
+        See the file's header.
+    limits : Mapping[(str, str), Limits]
+        By (aircraft class, category).
+    phi_beta_threshold : float or None
+        omega_n^2 |phi/beta| [(rad/s)^2] above which the minimum rises (Dutch roll).
+    phi_beta_slope : tuple of float
+        Rise of the minimum per (rad/s)^2 above the threshold, Levels 1-3.
+    zeta_need_not_exceed : Mapping[str, float]
+        By class: the zeta omega_n minimum is met by this zeta.
+    """
+
+    key: str
+    mode: str
+    quantity: str
+    unit: str
+    source: str
+    note: str
+    limits: Mapping[tuple[str, str], Limits]
+    phi_beta_threshold: float | None = None
+    phi_beta_slope: tuple[float, ...] = ()
+    zeta_need_not_exceed: Mapping[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Specification:
+    """The criteria file: criteria, and the descriptions of classes, categories, levels."""
+
+    name: str
+    source: str
+    criteria: tuple[CriterionSpec, ...]
+    classes: Mapping[str, str]
+    categories: Mapping[str, str]
+    levels: Mapping[int, str]
+
+    def applicable(self, mode: str, aircraft_class: str, category: str):
+        """(CriterionSpec, Limits) pairs for one mode, class and category, file order."""
+        out = []
+        for c in self.criteria:
+            lim = c.limits.get((aircraft_class, category))
+            if c.mode == mode and lim is not None:
+                out.append((c, lim))
+        return out
+
+
+def _bounds(value, where: str) -> tuple[tuple[float, float], ...]:
+    ok = (isinstance(value, list) and len(value) == 3
+          and all(isinstance(b, list) and len(b) == 2 for b in value))
+    if ok:
+        try:
+            out = tuple((float(lo), float(hi)) for lo, hi in value)
+        except (TypeError, ValueError):
+            ok = False
+    if not ok or any(math.isnan(x) for b in out for x in b):
+        raise DataError(f"{where}: 'levels' must be three [min, max] pairs of numbers")
+    if any(lo > hi for lo, hi in out):
+        raise DataError(f"{where}: 'levels': a min exceeds its max")
+    return out
+
+
+def load_criteria(path: str | Path | None = None) -> Specification:
+    """Read a criteria file (default :data:`CRITERIA_FILE`, MIL-F-8785C).
+
+    Raises
+    ------
+    DataError
+        Naming the file and the criterion for a malformed entry.
+    """
+    if path is None:
+        return _default_criteria()
+    return _parse(Path(path).read_text(encoding="utf-8"), str(path))
+
+
+@functools.cache
+def _default_criteria() -> Specification:
+    return _parse(CRITERIA_FILE.read_text(encoding="utf-8"), str(CRITERIA_FILE))
+
+
+def _parse(text: str, src: str) -> Specification:
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise DataError(f"{src}: not valid TOML ({exc})") from None
+    crit = doc.get("criteria")
+    if not isinstance(crit, dict) or not crit:
+        raise DataError(f"{src}: missing table [criteria]")
+    out = []
+    for key, raw in crit.items():
+        where = f"{src}: [criteria.{key}]"
+        for name in ("mode", "quantity", "unit", "source"):
+            if not isinstance(raw.get(name), str):
+                raise DataError(f"{where}: missing text field {name!r}")
+        if raw["mode"] not in MODES:
+            raise DataError(f"{where}: mode {raw['mode']!r} is not one of {', '.join(MODES)}")
+        if raw["quantity"] not in _QUANTITIES[raw["mode"]]:
+            raise DataError(f"{where}: quantity {raw['quantity']!r} is not rated for the "
+                            f"{raw['mode']} (expected one of {_QUANTITIES[raw['mode']]})")
+        limits = {}
+        for cls, cats in raw.items():
+            if not isinstance(cats, dict) or cls == "zeta_need_not_exceed":
+                continue
+            for cat, entry in cats.items():
+                if cat not in CATEGORIES:
+                    raise DataError(f"{where}.{cls}: unknown category {cat!r}")
+                w = f"{src}: [criteria.{key}.{cls}.{cat}]"
+                limits[(cls, cat)] = Limits(_bounds(entry.get("levels"), w),
+                                            bool(entry.get("confirmed", True)),
+                                            str(entry.get("note", "")))
+        slope = tuple(float(s) for s in raw.get("phi_beta_slope", ()))
+        if raw.get("phi_beta_threshold") is not None and len(slope) != 3:
+            raise DataError(f"{where}: 'phi_beta_slope' needs three values (Levels 1-3)")
+        out.append(CriterionSpec(
+            key=key, mode=raw["mode"], quantity=raw["quantity"], unit=raw["unit"],
+            source=raw["source"], note=str(raw.get("note", "")),
+            limits=MappingProxyType(limits),
+            phi_beta_threshold=(None if raw.get("phi_beta_threshold") is None
+                                else float(raw["phi_beta_threshold"])),
+            phi_beta_slope=slope,
+            zeta_need_not_exceed=MappingProxyType(
+                {k: float(v) for k, v in raw.get("zeta_need_not_exceed", {}).items()}),
+        ))
+    return Specification(
+        name=str(doc.get("specification", "")), source=src, criteria=tuple(out),
+        classes=MappingProxyType({k: v.get("description", "") for k, v in
+                                  doc.get("classes", {}).items()}),
+        categories=MappingProxyType({k: v.get("description", "") for k, v in
+                                     doc.get("categories", {}).items()}),
+        levels=MappingProxyType({int(k): v for k, v in doc.get("levels", {}).items()}),
+    )
+
+
+# -- results ----------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Criterion:
+    """One criterion evaluated at one flight condition.
+
+    Attributes
+    ----------
+    mode : str
+        'short period', 'phugoid', 'dutch roll', 'roll' or 'spiral'.
+    quantity : str
+        'zeta' [-], 'CAP' [1/(g s^2)], 'wn' [rad/s], 't_double' [s], 'zeta_wn' [rad/s],
+        'tau' [s], or 'coupled roll-spiral' (see the module notes).
+    value : float
+        The mode's value [unit]; inf where it does not exist on the good side
+        (time to double of a stable mode), nan where it does not exist at all.
+    limit : str
+        The limits of Levels 1 / 2 / 3 as text, e.g. 'L1 [0.350, 1.300]; L2 ...'.
+    level : int
+        1, 2, 3, or 4 (:data:`BEYOND_LEVEL_3`).
+    source : str
+        Paragraph / table / figure of the specification.
+    unit : str
+    bounds : tuple of (float, float)
+        (min, max) of Levels 1-3 as applied (the Dutch-roll zeta omega_n minimum
+        includes the |phi/beta| rise and the Class III zeta = 0.7 cap).
+    confirmed : bool
+        False if a limit could not be confirmed in public transcriptions.
+    """
+
+    mode: str
+    quantity: str
+    value: float
+    limit: str
+    level: int
+    source: str
+    unit: str = ""
+    bounds: tuple[tuple[float, float], ...] = ()
+    confirmed: bool = True
+
+
+@dataclass(frozen=True, eq=False)
+class FlyingQualities:
+    """The Levels of every mode of one flight condition.
+
+    Attributes
+    ----------
+    label : str
+        Flight-condition label.
+    aircraft_class, category : str
+    criteria : tuple of Criterion
+        In table order (modes as :data:`MODES`).
+    modes : tuple of Mode
+        Longitudinal then lateral modes (the lateral ones of the scaled plant, states
+        beta, p, phi, r).
+    n_alpha : float
+        Normal load factor per angle of attack Q S C_L_alpha / W [g/rad].
+    phi_beta : float
+        |phi/beta| of the Dutch-roll eigenvector [-] (nan without a Dutch roll).
+    notes : tuple of str
+        The rules applied where a mode's character does not fit its criterion.
+    """
+
+    label: str
+    aircraft_class: str
+    category: str
+    criteria: tuple[Criterion, ...]
+    modes: tuple
+    n_alpha: float
+    phi_beta: float
+    notes: tuple[str, ...] = ()
+
+    @property
+    def levels(self) -> dict[str, int]:
+        """Level of each mode (the worst of its criteria), in :data:`MODES` order."""
+        out = {}
+        for c in self.criteria:
+            out[c.mode] = max(out.get(c.mode, 1), c.level)
+        return {m: out[m] for m in MODES if m in out}
+
+    @property
+    def level(self) -> int:
+        """The worst level of all modes (4: beyond Level 3)."""
+        return max(self.levels.values())
+
+    def limiting(self, mode: str) -> Criterion:
+        """The criterion that sets the mode's level (the first of the worst)."""
+        crit = [c for c in self.criteria if c.mode == mode]
+        if not crit:
+            raise InputError(f"mode: {mode!r} is not rated; expected one of {MODES}")
+        return max(crit, key=lambda c: c.level)
+
+    def criterion(self, mode: str, quantity: str) -> Criterion:
+        """The criterion on ``quantity`` of ``mode``."""
+        for c in self.criteria:
+            if c.mode == mode and c.quantity == quantity:
+                return c
+        raise InputError(f"quantity: no criterion {quantity!r} for the {mode} at this "
+                         f"class/category")
+
+    @property
+    def cap(self) -> float:
+        """Control anticipation parameter omega_sp^2 / (n/alpha) [1/(g s^2)]."""
+        return self.criterion("short period", "CAP").value
+
+    def table(self) -> str:
+        """Fixed-decimal text: one row per criterion, the limits of each level, the
+        level, and '<' on the criterion that limits a mode below Level 1."""
+        return format_level_table(self)
+
+    def __str__(self) -> str:
+        return self.table()
+
+    def __repr__(self) -> str:
+        lv = ", ".join(f"{m}: {v}" for m, v in self.levels.items())
+        return f"FlyingQualities({self.label!r}, Class {self.aircraft_class}, " \
+               f"Category {self.category}, {{{lv}}})"
+
+    def _repr_html_(self) -> str:
+        colours = {1: "#d8f0d8", 2: "#fff2c0", 3: "#ffd8c0", 4: "#f4b8b8"}
+        head = "".join(f"<th>{html.escape(h)}</th>" for h in _TABLE_HEADER)
+        rows = []
+        for row, c, _lim in _table_rows(self):
+            style = f' style="background:{colours[min(c.level, 4)]}"'
+            cells = "".join(f"<td>{html.escape(x)}</td>" for x in row)
+            rows.append(f"<tr{style}>{cells}</tr>")
+        cap = html.escape(_title(self))
+        summary = html.escape(_summary(self))
+        notes = "".join(f"<br><i>{html.escape(n)}</i>" for n in self.notes)
+        return (f"<b>{cap}</b><table class=\"flightdyn-levels\"><tr>{head}</tr>"
+                f"{''.join(rows)}</table>{summary}{notes}")
+
+
+@dataclass(frozen=True, eq=False)
+class LevelMap:
+    """The level of every mode of one axis over a grid of two parameters.
+
+    Attributes
+    ----------
+    parameters : (str, str)
+        The two coefficients (x, y).
+    values1 : ndarray (N1,)
+        Values of the first parameter (x) [per rad / per unit rate].
+    values2 : ndarray (N2,)
+        Values of the second parameter (y).
+    levels : ndarray (N2, N1), int
+        Worst level of the axis's modes at (values1[j], values2[i]) (4: beyond Level 3).
+    mode_levels : Mapping[str, ndarray (N2, N1)]
+        Level of each mode of the axis.
+    axis : str
+        'lateral' or 'longitudinal'.
+    aircraft_class, category, label : str
+    nominal : (float, float)
+        The condition's own values of the two parameters.
+    fallback : int
+        Grid points rated one by one with :func:`flying_qualities` (mode character
+        not clear-cut from the eigenvalues alone).
+    """
+
+    parameters: tuple[str, str]
+    values1: np.ndarray
+    values2: np.ndarray
+    levels: np.ndarray
+    mode_levels: Mapping[str, np.ndarray]
+    axis: str
+    aircraft_class: str
+    category: str
+    label: str
+    nominal: tuple[float, float]
+    fallback: int = 0
+
+    def fraction(self, level: int = 1) -> float:
+        """Fraction of the grid at ``level`` or better."""
+        return float(np.mean(self.levels <= level))
+
+
+@dataclass(frozen=True)
+class LevelBoundary:
+    """A parameter value where one mode's level changes.
+
+    Attributes
+    ----------
+    value : float
+        The parameter value [units of the parameter], refined to 1e-10.
+    mode : str
+    from_level, to_level : int
+        Levels before and after, in sweep order (4: beyond Level 3).
+    quantity : str
+        The criterion whose level changes there ('' if not identified).
+    parameter : str
+    """
+
+    value: float
+    mode: str
+    from_level: int
+    to_level: int
+    quantity: str = ""
+    parameter: str = ""
+
+    def __str__(self) -> str:
+        return (f"{self.mode}: {level_name(self.from_level)} -> {level_name(self.to_level)} "
+                f"at {self.parameter} = {self.value:.4f}"
+                + (f" ({self.quantity})" if self.quantity else ""))
+
+
+# -- evaluation ---------------------------------------------------------------------------
+
+def n_alpha(fc: FlightCondition) -> float:
+    """Normal load factor per angle of attack n/alpha = Q S C_L_alpha / W [g/rad]."""
+    return fc.Q * fc.S * fc.coefficients["CL_alpha"] / fc.W  # MIL-F-8785C 3.2.2.1.1
+
+
+def _second_order(l1, l2):
+    """omega_n [rad/s], zeta [-], zeta omega_n [rad/s], t_double [s] of two roots (arrays).
+
+    The equivalent second-order system lambda^2 + 2 zeta wn lambda + wn^2 (Eq. 5.10)
+    with wn^2 = lambda_1 lambda_2 (Eq. 5.56) and 2 zeta wn = -(lambda_1 + lambda_2)
+    (Eq. 5.55); see the module notes.
+    """
+    l1 = np.asarray(l1, dtype=complex)
+    l2 = np.asarray(l2, dtype=complex)
+    prod = np.real(l1 * l2)
+    zeta_wn = -0.5 * np.real(l1 + l2)  # Eq. (5.55): zeta wn = -xi
+    with np.errstate(invalid="ignore", divide="ignore"):
+        wn = np.where(prod > 0, np.sqrt(np.abs(prod)), np.nan)  # Eq. (5.56)
+        zeta = np.where(prod > 0, zeta_wn / wn, -np.inf)
+        grow = np.maximum(l1.real, l2.real)
+        t_double = np.where(grow > 0, _LN2 / np.where(grow > 0, grow, 1.0), np.inf)
+    return wn, zeta, zeta_wn, t_double
+
+
+def _level(value, bounds):
+    """Level (1-4) of values (...) against bounds (..., 3, 2): the best level L whose
+    [min, max] holds the value together with those of every worse level L+1..3 (so a
+    value outside the Level 3 limits is beyond Level 3 even where Level 1 sets no
+    limit, e.g. the phugoid's time to double). No limit on either side holds anything,
+    nan included."""
+    v = np.asarray(value, dtype=float)[..., None]
+    b = np.asarray(bounds, dtype=float)
+    lo, hi = b[..., 0], b[..., 1]
+    ok = (np.isneginf(lo) & np.isposinf(hi)) | ((v >= lo) & (v <= hi))
+    ok = np.flip(np.logical_and.accumulate(np.flip(ok, axis=-1), axis=-1), axis=-1)
+    return np.where(ok.any(axis=-1), np.argmax(ok, axis=-1) + 1, BEYOND_LEVEL_3)
+
+
+def _applied_bounds(spec: CriterionSpec, limits: Limits, aircraft_class: str, wn, phi_beta):
+    """Bounds (..., 3, 2) with the Dutch-roll adjustments of 3.3.1.1 applied."""
+    wn = np.asarray(wn, dtype=float)
+    b = np.broadcast_to(np.array(limits.levels, dtype=float), wn.shape + (3, 2)).copy()
+    if spec.phi_beta_threshold is not None:
+        x = wn**2 * np.asarray(phi_beta, dtype=float)  # omega_n^2 |phi/beta| [(rad/s)^2]
+        excess = np.where(x > spec.phi_beta_threshold, x - spec.phi_beta_threshold, 0.0)
+        excess = np.nan_to_num(excess, nan=0.0)
+        # MIL-F-8785C 3.3.1.1: the minimum rises with omega_n^2 |phi/beta|
+        b[..., 0] += np.array(spec.phi_beta_slope) * excess[..., None]
+    cap = spec.zeta_need_not_exceed.get(aircraft_class)
+    if cap is not None:  # zeta_d = cap meets the zeta omega_n minimum (Class III: 0.7)
+        with np.errstate(invalid="ignore"):
+            capped = np.minimum(b[..., 0], cap * wn[..., None])
+        b[..., 0] = np.where(np.isnan(capped), b[..., 0], capped)
+    return b
+
+
+def _rate(spec: Specification, aircraft_class: str, category: str, mode: str, q: dict):
+    """[(CriterionSpec, Limits, value, bounds, level)] for one mode; q holds arrays."""
+    out = []
+    for c, lim in spec.applicable(mode, aircraft_class, category):
+        value = np.asarray(q[c.quantity], dtype=float)
+        bounds = _applied_bounds(c, lim, aircraft_class, q.get("wn", np.nan),
+                                 q.get("phi_beta", np.nan))
+        bounds = np.broadcast_to(bounds, value.shape + (3, 2))
+        out.append((c, lim, value, bounds, _level(value, bounds)))
+    return out
+
+
+def rate_mode(mode: str, category: str, aircraft_class: str = "III",
+              criteria: Specification | None = None, **quantities: float) -> dict[str, int]:
+    """The level of each given quantity of one mode against the criteria file.
+
+    The building block of :func:`flying_qualities`, for rating values directly.
+
+    Parameters
+    ----------
+    mode : str
+        One of :data:`MODES`.
+    category : {'A', 'B', 'C'}
+    aircraft_class : str
+    criteria : Specification, optional
+    **quantities : float
+        Values by quantity name (module notes): e.g. ``zeta=0.1, zeta_wn=0.08, wn=0.75,
+        phi_beta=1.2`` for the Dutch roll (``wn`` and ``phi_beta`` also set the Dutch-roll
+        zeta omega_n minimum). A criterion whose quantity is not given is not rated.
+
+    Returns
+    -------
+    dict
+        {quantity: level (1-4)}, and ``'mode'``: the worst of them.
+    """
+    spec = _default_criteria() if criteria is None else criteria
+    if mode not in MODES:
+        raise InputError(f"mode: expected one of {', '.join(MODES)}, got {mode!r}")
+    if category not in CATEGORIES:
+        raise InputError(f"category: expected 'A', 'B' or 'C', got {category!r}")
+    unknown = set(quantities) - set(_QUANTITIES[mode]) - {"phi_beta"}
+    if unknown:
+        raise InputError(f"quantities: {sorted(unknown)} are not rated for the {mode}; "
+                         f"expected {_QUANTITIES[mode]}")
+    q = {k: float(v) for k, v in quantities.items()}
+    out = {}
+    for c, lim in spec.applicable(mode, aircraft_class, category):
+        if c.quantity not in q:
+            continue
+        bounds = _applied_bounds(c, lim, aircraft_class, q.get("wn", math.nan),
+                                 q.get("phi_beta", math.nan))
+        out[c.quantity] = int(_level(q[c.quantity], bounds))
+    out["mode"] = max(out.values(), default=1)
+    return out
+
+
+def _check_class_category(fc, aircraft_class, category, spec):
+    cls = fc.aircraft_class if aircraft_class is None else aircraft_class
+    cat = fc.category if category is None else category
+    if not cls:
+        raise InputError(f"aircraft_class: {fc.label} has no aircraft class in its data "
+                         "file; pass aircraft_class='III' (I, II, III or IV)")
+    if not cat:
+        raise InputError(f"category: {fc.label} has no flight-phase category in its data "
+                         "file; pass category='A', 'B' or 'C'")
+    if cat not in CATEGORIES:
+        raise InputError(f"category: expected 'A', 'B' or 'C', got {cat!r}")
+    if not any((cls, cat) in c.limits for c in spec.criteria):
+        have = sorted({k[0] for c in spec.criteria for k in c.limits})
+        raise InputError(f"aircraft_class: no criteria for Class {cls!r} in {spec.source} "
+                         f"(classes with criteria: {', '.join(have)})")
+    return cls, cat
+
+
+def _group(ms, name):
+    return [m for m in ms if m.name == name]
+
+
+def _pair_of(group):
+    """Two roots (a pair, two reals, or a real as a double root) of a named group."""
+    if len(group) == 1:
+        m = group[0]
+        return (m.eigenvalue, m.eigenvalue.conjugate()) if m.oscillatory else \
+            (m.eigenvalue, m.eigenvalue)
+    return group[0].eigenvalue, group[1].eigenvalue
+
+
+def _quantities(fc: FlightCondition, lon_modes, lat_modes):
+    """Per-mode quantity dicts (floats), |phi/beta|, and the notes of rules applied."""
+    q: dict[str, dict] = {}
+    notes = []
+    na = n_alpha(fc)
+    if _group(lon_modes, "third oscillatory"):
+        notes.append("third oscillatory mode: the short period and phugoid are single "
+                     "real roots, each rated as a double root (module notes)")
+    for name in LONGITUDINAL_MODES:
+        group = _group(lon_modes, name)
+        if not group:
+            continue
+        wn, zeta, zwn, t2 = _second_order(*_pair_of(group))
+        l1, l2 = _pair_of(group)
+        q[name] = {"wn": float(wn), "zeta": float(zeta), "zeta_wn": float(zwn),
+                   "t_double": float(t2), "CAP": float(np.real(l1 * l2)) / na}
+        if not group[0].oscillatory and len(group) == 2:
+            kind = "stable" if all(m.stable for m in group) else "not stable"
+            notes.append(f"{name}: two real roots ({kind}), rated as the equivalent "
+                         "second-order mode (module notes)")
+    phi_beta = math.nan
+    dr = _group(lat_modes, "dutch roll")
+    if dr:
+        wn, zeta, zwn, t2 = _second_order(*_pair_of(dr))
+        v = dr[0].vector
+        phi_beta = math.inf if abs(v[0]) == 0 else abs(v[2]) / abs(v[0])  # |phi/beta|
+        q["dutch roll"] = {"wn": float(wn), "zeta": float(zeta), "zeta_wn": float(zwn),
+                           "t_double": float(t2), "phi_beta": phi_beta}
+        if not dr[0].oscillatory:
+            notes.append("dutch roll: real roots, rated as the equivalent second-order "
+                         "mode (module notes)")
+    for m in lat_modes:
+        lam = m.eigenvalue.real
+        if m.name == "roll":
+            q["roll"] = {"tau": -1.0 / lam if lam < 0 else math.inf}
+        elif m.name == "spiral":
+            q["spiral"] = {"t_double": _LN2 / lam if lam > 0 else math.inf}
+    return q, phi_beta, notes
+
+
+def _fmt(x: float, d: int) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    s = f"{x:.{d}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0 else s
+
+
+def _decimals(quantity: str) -> int:
+    return 1 if quantity in ("t_double",) else 3
+
+
+def _interval(lo: float, hi: float, d: int) -> str:
+    if math.isinf(lo) and math.isinf(hi):
+        return "-"
+    if math.isinf(hi):
+        return f">= {_fmt(lo, d)}"
+    if math.isinf(lo):
+        return f"<= {_fmt(hi, d)}"
+    return f"[{_fmt(lo, d)}, {_fmt(hi, d)}]"
+
+
+def _limit_text(bounds, d: int) -> str:
+    return "; ".join(f"L{k + 1} {_interval(lo, hi, d)}" for k, (lo, hi) in enumerate(bounds))
+
+
+def flying_qualities(fc: FlightCondition, category: str | None = None,
+                     aircraft_class: str | None = None,
+                     criteria: Specification | None = None) -> FlyingQualities:
+    """MIL-F-8785C Levels of the short period, phugoid, Dutch roll, roll and spiral.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    category : {'A', 'B', 'C'}, optional
+        Flight-phase category; default the condition's own (``fc.category`` from the
+        data file: the 747's condition 2 is C, 5-10 are B).
+    aircraft_class : str, optional
+        Default ``fc.aircraft_class`` ('III' for the 747).
+    criteria : Specification, optional
+        Default :func:`load_criteria` () (``flightdyn/data/mil_f_8785c.toml``).
+
+    Returns
+    -------
+    FlyingQualities
+        ``.levels`` {mode: level}, ``.level`` (worst), ``.criteria`` (one
+        :class:`Criterion` per quantity), ``.table()``.
+
+    Notes
+    -----
+    Modes by :func:`flightdyn.modes` of the exact plants (Eqs. 5.44, 5.85); the
+    Dutch-roll |phi/beta| from the eigenvector of the scaled plant (Eq. 5.100).
+    CAP = omega_sp^2 / (n/alpha), n/alpha = Q S C_L_alpha / W [g/rad]. A mode's
+    level is the worst of its criteria; for modes whose character does not fit the
+    criterion (split into real roots, coupled roll-spiral) see the module notes.
+
+    Raises
+    ------
+    InputError
+        For a bad category, or a condition without a class/category and none given.
+    """
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
+    spec = _default_criteria() if criteria is None else criteria
+    cls, cat = _check_class_category(fc, aircraft_class, category, spec)
+    lon_modes = modes(longitudinal(fc))
+    lat_modes = modes(lateral(fc).scaled())
+    q, phi_beta, notes = _quantities(fc, lon_modes, lat_modes)
+    out = []
+    for mode in MODES:
+        if mode not in q:
+            continue
+        for c, lim, value, bounds, level in _rate(spec, cls, cat, mode, q[mode]):
+            d = _decimals(c.quantity)
+            b = tuple((float(lo), float(hi)) for lo, hi in bounds)
+            out.append(Criterion(mode, c.quantity, float(value), _limit_text(b, d), int(level),
+                                 c.source, c.unit, b, lim.confirmed))
+    rs = _group(lat_modes, "roll-spiral")
+    if rs and "roll" not in q and "spiral" not in q:
+        stable = all(m.stable for m in rs)
+        notes.append("coupled roll-spiral oscillation: roll and spiral rated Level 3 if "
+                     "stable, beyond Level 3 if not (module notes)")
+        for mode in ("roll", "spiral"):
+            out.append(Criterion(mode, "coupled roll-spiral", float(rs[0].zeta),
+                                 "Level 3 at best (our rule)", 3 if stable else BEYOND_LEVEL_3,
+                                 "MIL-F-8785C 3.3.1.4 (coupled roll-spiral oscillation)", "-",
+                                 ((-math.inf, math.inf),) * 3, True))
+    return FlyingQualities(fc.label, cls, cat, tuple(out), lon_modes + lat_modes,
+                           n_alpha(fc), phi_beta, tuple(notes))
+
+
+# -- text tables ----------------------------------------------------------------------------
+
+_TABLE_HEADER = ("mode", "quantity", "value", "unit", "Level 1", "Level 2", "Level 3",
+                 "level", "")
+
+
+def _table_rows(fq: FlyingQualities):
+    levels = fq.levels
+    limiting = {m: fq.limiting(m) for m in levels}
+    rows = []
+    for c in fq.criteria:
+        d = _decimals(c.quantity)
+        mark = "<" if (limiting[c.mode] is c and levels[c.mode] > 1) else ""
+        lv = "beyond 3" if c.level >= BEYOND_LEVEL_3 else str(c.level)
+        cells = [_interval(lo, hi, d) for lo, hi in c.bounds] if c.bounds else ["-"] * 3
+        if not c.confirmed:
+            cells = [x + " ?" if x != "-" else x for x in cells]
+        rows.append(((c.mode, c.quantity, _fmt(c.value, d if c.quantity != "tau" else 3),
+                      c.unit, *cells, lv, mark), c, limiting[c.mode]))
+    return rows
+
+
+def _title(fq: FlyingQualities) -> str:
+    return (f"{fq.label}: Class {fq.aircraft_class}, Category {fq.category} "
+            f"(n/alpha = {fq.n_alpha:.2f} g/rad)")
+
+
+def _summary(fq: FlyingQualities) -> str:
+    parts = []
+    for m, lv in fq.levels.items():
+        lim = fq.limiting(m)
+        parts.append(f"{m} {lv if lv < 4 else 'beyond 3'}"
+                     + (f" ({lim.quantity})" if lv > 1 else ""))
+    return f"levels: {', '.join(parts)}; worst: {level_name(fq.level)}"
+
+
+def _grid(header, rows) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
+
+    def line(cells):
+        return "  ".join(c.rjust(widths[i]) if i == 2 else c.ljust(widths[i])
+                         for i, c in enumerate(cells)).rstrip()
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+def format_level_table(fq: FlyingQualities) -> str:
+    """The text of :meth:`FlyingQualities.table` (fixed decimals, for nbval)."""
+    rows = [r for r, _, _ in _table_rows(fq)]
+    body = _grid(_TABLE_HEADER, rows)
+    foot = [_summary(fq)]
+    if any(not c.confirmed for c in fq.criteria):
+        foot.append("?: limit not confirmed in public transcriptions (see the criteria file)")
+    foot += list(fq.notes)
+    return "\n".join([_title(fq), body, *foot])
+
+
+def format_criteria_table(aircraft_class: str = "III", criteria: Specification | None = None,
+                          ) -> str:
+    """The criteria of one class, per category, as fixed-decimal text with sources."""
+    spec = _default_criteria() if criteria is None else criteria
+    header = ("mode", "quantity", "unit", "cat.", "Level 1", "Level 2", "Level 3", "source")
+    rows = []
+    for c in spec.criteria:
+        for cat in CATEGORIES:
+            lim = c.limits.get((aircraft_class, cat))
+            if lim is None:
+                continue
+            d = _decimals(c.quantity)
+            unlimited = [math.isinf(lo) and math.isinf(hi) for lo, hi in lim.levels]
+            cells = [_interval(lo, hi, d) + ("" if lim.confirmed or u else " ?")
+                     for (lo, hi), u in zip(lim.levels, unlimited)]
+            rows.append((c.mode, c.quantity, c.unit, cat, *cells, c.source))
+    if not rows:
+        raise InputError(f"aircraft_class: no criteria for Class {aircraft_class!r}")
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
+
+    def line(cells):
+        return "  ".join(c.ljust(widths[i]) for i, c in enumerate(cells)).rstrip()
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+# -- vectorised: many conditions at once -------------------------------------------------
+
+def _axis_of(parameter: str) -> str:
+    return "lateral" if parameter in LATERAL_COEFFICIENTS else "longitudinal"
+
+
+def _check_parameter(parameter, where: str) -> None:
+    if not isinstance(parameter, str) or parameter not in PARAMETERS:
+        raise InputError(f"{where}: unknown parameter {parameter!r}; expected a name in "
+                         "flightdyn.COEFFICIENTS or 'static_margin'")
+
+
+def _at(fc: FlightCondition, changes: dict) -> FlightCondition:
+    changes = dict(changes)
+    sm = changes.pop("static_margin", None)
+    out = fc.replace(**changes) if changes else fc
+    return out.with_static_margin(sm) if sm is not None else out  # Fig. 5.7
+
+
+def _plant(fc: FlightCondition, axis: str) -> np.ndarray:
+    return (lateral(fc).scaled() if axis == "lateral" else longitudinal(fc)).A
+
+
+def _values(values, where: str) -> np.ndarray:
+    try:
+        v = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: expected a sequence of numbers") from None
+    v = v.reshape(-1) if v.ndim == 0 else v
+    if v.ndim != 1 or v.size == 0:
+        raise InputError(f"{where}: expected a non-empty 1-D sequence, got shape {v.shape}")
+    if not np.all(np.isfinite(v)):
+        raise InputError(f"{where}: values must be finite")
+    return v
+
+
+def _plants(fc, axis, names, grids):
+    """Plant matrices (M, 4, 4) at the points (grids: list of (M,) arrays per name).
+
+    Every entry of the plant is affine in each coefficient (Eqs. 5.41-5.44, 5.82-5.85;
+    not C_L_alphadot), so A = A0 + sum_k (p_k - p_k0) dA_k, verified at a further
+    point; otherwise one plant per point.
+    """
+    base = {n: float(g[0]) for n, g in zip(names, grids)}
+    try:
+        A0 = _plant(_at(fc, base), axis)
+        dA, ok = [], True
+        for n, g in zip(names, grids):
+            span = float(np.ptp(g)) or 1.0
+            step = dict(base, **{n: base[n] + span})
+            dA.append((_plant(_at(fc, step), axis) - A0) / span)
+        probe = {n: base[n] + 0.381966 * (float(np.ptp(g)) or 1.0) for n, g in zip(names, grids)}
+        pred = A0 + sum(0.381966 * (float(np.ptp(g)) or 1.0) * d for g, d in zip(grids, dA))
+        Ap = _plant(_at(fc, probe), axis)
+        ok = bool(np.all(np.abs(Ap - pred) <= 1e-9 * (np.abs(Ap) + np.abs(A0) + 1e-300)))
+    except InputError:
+        ok = False
+    if ok:
+        A = np.broadcast_to(A0, (grids[0].size, 4, 4)).copy()
+        for n, g, d in zip(names, grids, dA):
+            A += (g - base[n])[:, None, None] * d
+        return A
+    out = []
+    for k in range(grids[0].size):
+        try:
+            out.append(_plant(_at(fc, {n: float(g[k]) for n, g in zip(names, grids)}), axis))
+        except InputError as exc:
+            raise InputError(f"values: {exc}") from None
+    return np.array(out)
+
+
+def _levels_stack(fc, axis, names, grids, cls, cat, spec):
+    """{mode: (M,) levels} at every point, vectorised, with fd.flying_qualities for the
+    points whose mode character is not clear-cut from the eigenvalues."""
+    A = _plants(fc, axis, names, grids)
+    m = A.shape[0]
+    lam, vec = np.linalg.eig(A)
+    rho = np.max(np.abs(lam), axis=1)
+    pair, _ = classify_roots(lam, rho)
+    tol = PAIR_RTOL * rho[:, None]  # the real/complex test of flightdyn.classify_roots
+    near = (np.abs(lam.imag) > 0.1 * tol) & (np.abs(lam.imag) < 10.0 * tol)
+    irregular = near.any(axis=1) | (pair.sum(axis=1) != 2) if axis == "lateral" else \
+        near.any(axis=1) | (pair.sum(axis=1) != 4)
+    out = {mode: np.zeros(m, dtype=int) for mode in
+           (LATERAL_MODES if axis == "lateral" else LONGITUDINAL_MODES)}
+    if axis == "lateral":
+        # regular: one pair (Dutch roll), the smaller real root the spiral, the other the roll
+        key = np.where(pair, np.inf, np.abs(lam.real))
+        order = np.argsort(key, axis=1)
+        s_idx, r_idx = order[:, 0], order[:, 1]
+        rows = np.arange(m)
+        ls, lr = lam[rows, s_idx].real, lam[rows, r_idx].real
+        irregular |= np.abs(np.abs(lr) - np.abs(ls)) <= 1e-6 * np.maximum(np.abs(lr), 1e-300)
+        d_idx = np.argmax(np.where(pair, lam.imag, -np.inf), axis=1)
+        ld = lam[rows, d_idx]
+        v = vec[rows, :, d_idx]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            phi_beta = np.abs(v[:, 2]) / np.abs(v[:, 0])  # |phi/beta|, scaled states
+        wn, zeta, zwn, t2 = _second_order(ld, np.conj(ld))
+        with np.errstate(divide="ignore"):
+            q = {"dutch roll": {"wn": wn, "zeta": zeta, "zeta_wn": zwn, "t_double": t2,
+                                "phi_beta": phi_beta},
+                 "roll": {"tau": np.where(lr < 0, -1.0 / np.where(lr < 0, lr, -1.0), np.inf)},
+                 "spiral": {"t_double": np.where(ls > 0, _LN2 / np.where(ls > 0, ls, 1.0),
+                                                 np.inf)}}
+    else:
+        mag = np.where(lam.imag > 0, np.abs(lam), np.inf)
+        order = np.argsort(mag, axis=1)
+        rows = np.arange(m)
+        lp, lsp = lam[rows, order[:, 0]], lam[rows, order[:, 1]]
+        irregular |= np.abs(np.abs(lsp) - np.abs(lp)) <= 1e-6 * np.abs(lsp)
+        if "CL_alpha" in names:
+            cla = grids[names.index("CL_alpha")]
+        else:
+            cla = fc.coefficients["CL_alpha"]
+        na = fc.Q * fc.S * np.asarray(cla, dtype=float) / fc.W  # n/alpha [g/rad]
+        wn, zeta, zwn, t2 = _second_order(lsp, np.conj(lsp))
+        pw, pz, pzw, pt2 = _second_order(lp, np.conj(lp))
+        q = {"short period": {"wn": wn, "zeta": zeta, "zeta_wn": zwn, "t_double": t2,
+                              "CAP": np.real(lsp * np.conj(lsp)) / na},
+             "phugoid": {"wn": pw, "zeta": pz, "zeta_wn": pzw, "t_double": pt2}}
+    for mode in out:
+        lv = np.ones(m, dtype=int)
+        for *_, level in _rate(spec, cls, cat, mode, q[mode]):
+            lv = np.maximum(lv, level)
+        out[mode] = lv
+    for k in np.flatnonzero(irregular):
+        point = _at(fc, {n: float(g[k]) for n, g in zip(names, grids)})
+        lv = flying_qualities(point, cat, cls, spec).levels
+        for mode in out:
+            out[mode][k] = lv.get(mode, BEYOND_LEVEL_3)
+    return out, int(np.count_nonzero(irregular))
+
+
+def flying_qualities_map(fc: FlightCondition, parameter1: str, values1, parameter2: str,
+                         values2, category: str | None = None,
+                         aircraft_class: str | None = None,
+                         criteria: Specification | None = None) -> LevelMap:
+    """Worst level of one axis's modes over a grid of two coefficients (vectorised).
+
+    The lateral design map of Section 5.3.5: ``flying_qualities_map(fc, "Cl_beta",
+    np.linspace(-0.4, 0, 150), "Cn_beta", np.linspace(0, 0.4, 150))``.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    parameter1, parameter2 : str
+        Two coefficients of the same axis (or 'static_margin' with a longitudinal one).
+    values1, values2 : array_like (N1,), (N2,)
+    category, aircraft_class, criteria
+        As for :func:`flying_qualities`.
+
+    Returns
+    -------
+    LevelMap
+        ``levels[i, j]`` at (values1[j], values2[i]).
+
+    Notes
+    -----
+    The plants of the whole grid are formed at once (every entry is affine in each
+    coefficient: A = A0 + dp1 dA1 + dp2 dA2, verified at a third point) and their
+    eigenvalues and eigenvectors computed in one stacked call. Modes are named as by
+    :func:`flightdyn.modes` wherever that is decided by the eigenvalues alone (lateral:
+    one complex pair; longitudinal: two pairs); any other point, or one within a
+    factor of 10 of the real/complex tolerance, is rated by :func:`flying_qualities`.
+    """
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
+    _check_parameter(parameter1, "parameter1")
+    _check_parameter(parameter2, "parameter2")
+    if parameter1 == parameter2:
+        raise InputError(f"parameter2: the same as parameter1 ({parameter1!r})")
+    axis = _axis_of(parameter1)
+    if _axis_of(parameter2) != axis:
+        raise InputError(f"parameter2: {parameter2!r} is not a {axis} parameter like "
+                         f"{parameter1!r}; both must enter the same plant")
+    v1, v2 = _values(values1, "values1"), _values(values2, "values2")
+    spec = _default_criteria() if criteria is None else criteria
+    cls, cat = _check_class_category(fc, aircraft_class, category, spec)
+    g1, g2 = np.meshgrid(v1, v2)
+    lv, fallback = _levels_stack(fc, axis, [parameter1, parameter2],
+                                 [g1.reshape(-1), g2.reshape(-1)], cls, cat, spec)
+    shaped = {mode: readonly(x.reshape(g1.shape)) for mode, x in lv.items()}
+    worst = readonly(np.maximum.reduce(list(shaped.values())))
+
+    def nominal(p):
+        return fc.static_margin if p == "static_margin" else fc.coefficients[p]
+
+    return LevelMap((parameter1, parameter2), readonly(v1), readonly(v2), worst,
+                    MappingProxyType(shaped), axis, cls, cat, fc.label,
+                    (nominal(parameter1), nominal(parameter2)), fallback)
+
+
+def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str | None = None,
+                     n: int = 201, aircraft_class: str | None = None,
+                     criteria: Specification | None = None) -> list[LevelBoundary]:
+    """Where along a sweep of one parameter a mode crosses from one level to another.
+
+    Like :func:`flightdyn.critical_values`: the range is sampled at ``n`` points
+    (vectorised, as :func:`flying_qualities_map`), and every interval where a mode's
+    level changes is refined with ``scipy.optimize.brentq`` to 1e-10 — on the margin
+    value - limit of the criterion that changes (continuous), or, where that margin
+    has no sign change (the mode changed character), on the level itself (a step,
+    which brentq brackets by bisection). An interval where a level changes by more
+    than one is subdivided first.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    parameter : str
+        A coefficient (axis from its name) or 'static_margin'.
+    bounds : (float, float)
+        (start, stop); start > stop sweeps downward.
+    category, aircraft_class, criteria
+        As for :func:`flying_qualities`.
+    n : int
+        Samples (>= 3).
+
+    Returns
+    -------
+    list of LevelBoundary
+        In sweep order.
+    """
+    from scipy.optimize import brentq
+
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
+    _check_parameter(parameter, "parameter")
+    try:
+        start, stop = (float(x) for x in bounds)
+    except (TypeError, ValueError):
+        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
+    if not (math.isfinite(start) and math.isfinite(stop)) or start == stop:
+        raise InputError(f"bounds: expected two different finite numbers, got {bounds!r}")
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
+        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
+    spec = _default_criteria() if criteria is None else criteria
+    cls, cat = _check_class_category(fc, aircraft_class, category, spec)
+    axis = _axis_of(parameter)
+    values = np.linspace(start, stop, int(n))
+    lv, _ = _levels_stack(fc, axis, [parameter], [values], cls, cat, spec)
+
+    def rate(p):
+        return flying_qualities(_at(fc, {parameter: float(p)}), cat, cls, spec)
+
+    found: list[LevelBoundary] = []
+
+    def refine(mode, pa, pb, la, lb, depth):
+        if la == lb:
+            return
+        if abs(la - lb) > 1 and depth < _MAX_DEPTH and abs(pb - pa) > _XTOL:
+            sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
+            levels = [la] + [rate(p).levels.get(mode, BEYOND_LEVEL_3) for p in sub[1:-1]] + [lb]
+            for i in range(_SUBDIVIDE):
+                refine(mode, sub[i], sub[i + 1], levels[i], levels[i + 1], depth + 1)
+            return
+        fa, fb = rate(pa), rate(pb)
+        quantity, root = _margin_root(brentq, rate, mode, pa, pb, fa, fb)
+        if root is None:
+            mid = 0.5 * (la + lb)
+
+            def step(p):
+                return rate(p).levels.get(mode, BEYOND_LEVEL_3) - mid
+
+            root = brentq(step, pa, pb, xtol=_XTOL, rtol=4 * np.finfo(float).eps)
+        found.append(LevelBoundary(float(root), mode, int(la), int(lb), quantity, parameter))
+
+    for mode, levels in lv.items():
+        for i in np.flatnonzero(levels[1:] != levels[:-1]):
+            refine(mode, values[i], values[i + 1], int(levels[i]), int(levels[i + 1]), 0)
+    sign = 1.0 if stop > start else -1.0
+    found.sort(key=lambda b: sign * b.value)
+    return found
+
+
+def _margin_root(brentq, rate, mode, pa, pb, fa, fb):
+    """(quantity, root) on the continuous margin of the criterion that changes, or
+    ('', None) when there is none with a sign change."""
+    for ca in fa.criteria:
+        if ca.mode != mode:
+            continue
+        cb = next((c for c in fb.criteria if c.mode == mode and c.quantity == ca.quantity), None)
+        if cb is None or cb.level == ca.level or not ca.bounds:
+            continue
+        better = min(ca.level, cb.level) - 1  # the level interval left or entered
+        worse_c = ca if ca.level > cb.level else cb
+        lo, hi = worse_c.bounds[better]
+        edge = 0 if worse_c.value < lo else 1
+
+        def margin(p, q=ca.quantity, k=better, e=edge):
+            c = rate(p).criterion(mode, q)
+            return c.value - c.bounds[k][e]
+
+        try:
+            ma, mb = margin(pa), margin(pb)
+        except InputError:
+            continue
+        if math.isfinite(ma) and math.isfinite(mb) and ma * mb < 0:
+            return ca.quantity, brentq(margin, pa, pb, xtol=_XTOL,
+                                       rtol=4 * np.finfo(float).eps)
+        return ca.quantity, None
+    return "", None

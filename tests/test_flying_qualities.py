@@ -1,0 +1,323 @@
+"""MIL-F-8785C flying qualities (issue 14).
+
+Reference limits are the Class III values of issue 14 (public reproductions of
+MIL-F-8785C: Table IV short-period damping, 3.2.1.2 phugoid, Figs. 1-3 CAP, Table VI
+Dutch roll, Table VII roll-mode time constant, Table VIII spiral), written out here,
+not read from the data file.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import flightdyn as fd
+from flightdyn.flying_qualities import _default_criteria, load_criteria
+
+INF = math.inf
+E = 1e-4  # "just inside / just outside" a limit
+
+# (mode, quantity, category, value, expected level); extra quantities in EXTRA
+CASES = []
+
+
+def ladder(mode, quantity, categories, points):
+    for cat in categories:
+        for value, level in points:
+            CASES.append((mode, quantity, cat, value, level))
+
+
+# short-period damping, Table IV: A and C: L1 0.35-1.30, L2 0.25-2.00, L3 >= 0.15
+ladder("short period", "zeta", "AC", [
+    (0.35 + E, 1), (0.35 - E, 2), (1.30 - E, 1), (1.30 + E, 2), (0.25 + E, 2), (0.25 - E, 3),
+    (2.00 - E, 2), (2.00 + E, 3), (0.15 + E, 3), (0.15 - E, 4), (5.0, 3)])
+# Category B: 0.30-2.00, 0.20-2.00, >= 0.15
+ladder("short period", "zeta", "B", [
+    (0.30 + E, 1), (0.30 - E, 2), (2.00 - E, 1), (2.00 + E, 3), (0.20 + E, 2), (0.20 - E, 3),
+    (0.15 + E, 3), (0.15 - E, 4)])
+# CAP, Figs. 1-3: A 0.28-3.6 / 0.16-10; B 0.085-3.6 / 0.038-10; C 0.16-3.6 / 0.096-10
+for cat, (l1, l2) in {"A": (0.28, 0.16), "B": (0.085, 0.038), "C": (0.16, 0.096)}.items():
+    ladder("short period", "CAP", cat, [
+        (l1 + E, 1), (l1 - E, 2), (3.6 - E, 1), (3.6 + E, 2), (l2 + E, 2), (l2 - E, 3),
+        (10.0 - E, 2), (10.0 + E, 3)])
+# omega_sp floors, Category A: Level 1 >= 1.0, Level 2 >= 0.6 rad/s
+ladder("short period", "wn", "A", [(1.0 + E, 1), (1.0 - E, 2), (0.6 + E, 2), (0.6 - E, 3)])
+# phugoid, 3.2.1.2: L1 zeta >= 0.04, L2 zeta >= 0, L3 time to double >= 55 s
+ladder("phugoid", "zeta", "ABC", [(0.04 + E, 1), (0.04 - E, 2), (0.0 + E, 2), (-E, 3)])
+ladder("phugoid", "t_double", "ABC", [(INF, 1), (55.0 + E, 1), (55.0 - E, 4)])
+# Dutch roll, Table VI minimum zeta / zeta*wn / wn; L2 (all) 0.02 / 0.05 / 0.4; L3 0 / - / 0.4
+for cat, (z1, zw1) in {"A": (0.19, 0.35), "B": (0.08, 0.15), "C": (0.08, 0.10)}.items():
+    ladder("dutch roll", "zeta", cat, [(z1 + E, 1), (z1 - E, 2), (0.02 + E, 2), (0.02 - E, 3),
+                                        (E, 3), (-E, 4)])
+    ladder("dutch roll", "zeta_wn", cat, [(zw1 + E, 1), (zw1 - E, 2), (0.05 + E, 2),
+                                           (0.05 - E, 3), (-E, 4)])
+    ladder("dutch roll", "wn", cat, [(0.4 + E, 1), (0.4 - E, 4)])
+# roll-mode time constant, Table VII: maximum 1.4 / 3.0 / 10 s
+ladder("roll", "tau", "ABC", [(1.4 - E, 1), (1.4 + E, 2), (3.0 - E, 2), (3.0 + E, 3),
+                              (10.0 - E, 3), (10.0 + E, 4), (INF, 4)])
+# spiral, Table VIII: minimum time to double A and C 12 / 8 / 4 s, B 20 / 8 / 4 s; stable: L1
+ladder("spiral", "t_double", "AC", [(INF, 1), (12 + E, 1), (12 - E, 2), (8 + E, 2), (8 - E, 3),
+                                    (4 + E, 3), (4 - E, 4)])
+ladder("spiral", "t_double", "B", [(INF, 1), (20 + E, 1), (20 - E, 2), (8 + E, 2), (8 - E, 3),
+                                   (4 + E, 3), (4 - E, 4)])
+
+
+@pytest.mark.parametrize("mode, quantity, category, value, level", CASES)
+def test_each_limit_just_inside_and_outside(mode, quantity, category, value, level):
+    # wn = 1 rad/s and |phi/beta| = 0 keep the Dutch-roll zeta*wn minimum at its table value
+    extra = {"wn": 1.0, "phi_beta": 0.0} if (mode, quantity) == ("dutch roll", "zeta_wn") else {}
+    got = fd.rate_mode(mode, category, "III", **{quantity: value}, **extra)
+    assert got[quantity] == level
+
+
+def test_short_period_wn_floor_not_applied_in_category_b():
+    # Fig. 2 (Category B) has no omega_sp floor
+    assert "wn" not in fd.rate_mode("short period", "B", wn=0.1)
+
+
+def test_dutch_roll_phi_beta_raises_the_zeta_wn_minimum():
+    # Table VI note: when wn^2 |phi/beta| > 20 (rad/s)^2 the minimum rises by
+    # 0.014 / 0.009 / 0.005 (wn^2 |phi/beta| - 20) for Levels 1 / 2 / 3.
+    wn, phi_beta = 2.0, 10.0  # wn^2 |phi/beta| = 40, excess 20
+    l1 = 0.15 + 0.014 * 20  # Category B: 0.43 rad/s
+    l2 = 0.05 + 0.009 * 20  # 0.23
+    l3 = 0.0 + 0.005 * 20  # 0.10
+    for value, level in [(l1 + E, 1), (l1 - E, 2), (l2 + E, 2), (l2 - E, 3), (l3 + E, 3),
+                         (l3 - E, 4)]:
+        got = fd.rate_mode("dutch roll", "B", zeta_wn=value, wn=wn, phi_beta=phi_beta)
+        assert got["zeta_wn"] == level, value
+    # below the threshold nothing changes: wn^2 |phi/beta| = 4 * 4.9 = 19.6
+    assert fd.rate_mode("dutch roll", "B", zeta_wn=0.15 + E, wn=2.0, phi_beta=4.9)["zeta_wn"] == 1
+
+
+def test_class_iii_dutch_roll_zeta_need_not_exceed_0_7():
+    # Class III: zeta_d = 0.7 meets the zeta*wn minimum. At wn = 0.45 rad/s, Category A:
+    # 0.7 * 0.45 = 0.315 < 0.35, so zeta*wn = 0.316 is Level 1, 0.314 Level 2.
+    assert fd.rate_mode("dutch roll", "A", zeta_wn=0.316, wn=0.45)["zeta_wn"] == 1
+    assert fd.rate_mode("dutch roll", "A", zeta_wn=0.314, wn=0.45)["zeta_wn"] == 2
+
+
+def test_rate_mode_bad_input():
+    with pytest.raises(fd.InputError, match="category"):
+        fd.rate_mode("roll", "D", tau=1.0)
+    with pytest.raises(fd.InputError, match="mode"):
+        fd.rate_mode("tuck", "B", tau=1.0)
+    with pytest.raises(fd.InputError, match="quantities"):
+        fd.rate_mode("roll", "B", zeta=1.0)
+
+
+# -- the 747 ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def ac():
+    return fd.load_aircraft("b747")
+
+
+def test_data_file_classes_and_categories(ac):
+    # issue 14: Class III; condition 2 powered approach Category C, 5-10 cruise Category B
+    assert ac.aircraft_class == "III"
+    assert {fc.number: fc.category for fc in ac} == {"2": "C", "5": "B", "7": "B", "9": "B",
+                                                     "10": "B"}
+    assert all(fc.category_reason for fc in ac)
+
+
+def test_hand_check_condition_5(ac):
+    """Condition 5 (20,000 ft, M = 0.5, Category B), the modes of the exact plants:
+    short period  lambda = -0.45692 +/- 0.9106i: wn = 1.0188 rad/s, zeta = 0.4485
+    phugoid       lambda = -0.00201 +/- 0.0863i: zeta = 0.0233
+    dutch roll    lambda = -0.07299 +/- 0.8565i: wn = 0.8596, zeta = 0.0849, zeta*wn = 0.0730
+    roll          lambda = -0.74191: tau_R = 1/0.74191 = 1.348 s
+    spiral        lambda = -0.01788: stable (no time to double)
+    n/alpha = Q S C_L_alpha / W: rho = 0.0012673 slug/ft^3, a = 1036.9 ft/s (1976 atmosphere
+    at 20,000 ft), u0 = 518.5 ft/s, Q = 170.3 lbf/ft^2, so 170.3 * 5500 * 4.67 / 636636 =
+    6.87 g/rad and CAP = 1.0188^2 / 6.87 = 0.151.
+    Category B: zeta_sp 0.4485 in [0.30, 2.00] -> 1; CAP 0.151 in [0.085, 3.6] -> 1;
+    phugoid 0.0233 < 0.04 but >= 0 -> 2; Dutch roll zeta 0.0849 >= 0.08 -> 1 but
+    zeta*wn 0.0730 < 0.15 (>= 0.05) -> 2; omega_n 0.86 >= 0.4; tau_R 1.348 <= 1.4 -> 1;
+    spiral stable -> 1.
+    """
+    fq = fd.flying_qualities(ac.condition(5))
+    assert fq.category == "B" and fq.aircraft_class == "III"
+    assert fq.levels == {"short period": 1, "phugoid": 2, "dutch roll": 2, "roll": 1, "spiral": 1}
+    assert fq.level == 2
+    assert fq.n_alpha == pytest.approx(170.3 * 5500 * 4.67 / 636636, rel=2e-3)
+    assert fq.cap == pytest.approx(1.0188**2 / 6.871, rel=2e-3)
+    assert fq.criterion("dutch roll", "zeta_wn").value == pytest.approx(0.07299, abs=2e-5)
+    assert fq.criterion("roll", "tau").value == pytest.approx(1 / 0.74191, rel=1e-4)
+    assert fq.criterion("spiral", "t_double").value == math.inf
+    assert fq.limiting("dutch roll").quantity == "zeta_wn"
+
+
+def test_every_condition_is_rated(ac):
+    for fc in ac:
+        fq = fd.flying_qualities(fc)
+        assert set(fq.levels) == {"short period", "phugoid", "dutch roll", "roll", "spiral"}
+        assert fq.level == max(fq.levels.values())
+        assert fq.category == fc.category
+        assert all(isinstance(c, fd.Criterion) for c in fq.criteria)
+
+
+def test_category_argument_overrides_the_data_file(ac):
+    fc = ac.condition(2)  # Category C: zeta_sp 0.625, CAP = 0.8816^2 / 5.146 = 0.151
+    assert fd.flying_qualities(fc).criterion("short period", "CAP").level == 2  # < 0.16
+    assert fd.flying_qualities(fc, "B").criterion("short period", "CAP").level == 1  # >= 0.085
+    # Category A: omega_sp = 0.8816 < 1.0 rad/s -> Level 2; CAP 0.151 < 0.16 -> Level 3
+    fa = fd.flying_qualities(fc, "A")
+    assert fa.criterion("short period", "wn").level == 2
+    assert fa.criterion("short period", "CAP").level == 3
+    assert fa.levels["short period"] == 3 and fa.limiting("short period").quantity == "CAP"
+
+
+def test_tuck_mode_uses_time_to_double(ac):
+    # condition 7: the phugoid is two real roots, -0.01104 and +0.00511 1/s: time to double
+    # ln 2 / 0.00511 = 135.7 s >= 55 s -> Level 3 (the unstable real phugoid rule)
+    fq = fd.flying_qualities(ac.condition(7))
+    assert fq.criterion("phugoid", "t_double").value == pytest.approx(math.log(2) / 0.0051058,
+                                                                      rel=1e-4)
+    assert fq.levels["phugoid"] == 3
+    # a stronger tuck (C_m_M = -0.4): root +0.0774 1/s, time to double 9.0 s < 55 s
+    fq = fd.flying_qualities(ac.condition(7).replace(Cm_M=-0.4))
+    assert fq.levels["phugoid"] == fd.BEYOND_LEVEL_3
+
+
+def test_stable_real_phugoid_is_level_1(ac):
+    # condition 5 with C_D_M = 4: the phugoid splits into two stable real roots
+    fc = ac.condition(5).replace(CD_M=4.0)
+    fq = fd.flying_qualities(fc)
+    ph = [m for m in fq.modes if m.name == "phugoid"]
+    assert len(ph) == 2 and all(not m.oscillatory and m.stable for m in ph)
+    l1, l2 = (m.eigenvalue.real for m in ph)
+    assert fq.criterion("phugoid", "zeta").value == pytest.approx(
+        -(l1 + l2) / (2 * math.sqrt(l1 * l2)))  # Eq. (5.10) equivalent, >= 1
+    assert fq.levels["phugoid"] == 1
+
+
+def test_split_unstable_dutch_roll_is_beyond_level_3(ac):
+    # C_n_beta = -0.3: directionally unstable, the Dutch roll is two real roots of opposite
+    # sign (no natural frequency)
+    fq = fd.flying_qualities(ac.condition(5).replace(Cn_beta=-0.3))
+    dr = [m for m in fq.modes if m.name == "dutch roll"]
+    assert len(dr) == 2 and not dr[0].oscillatory
+    assert fq.levels["dutch roll"] == fd.BEYOND_LEVEL_3
+
+
+def test_unstable_spiral_condition_10(ac):
+    # condition 10: spiral lambda = +0.00458 1/s, time to double 151.4 s >= 20 s -> Level 1
+    fq = fd.flying_qualities(ac.condition(10))
+    assert fq.criterion("spiral", "t_double").value == pytest.approx(151.386, rel=1e-4)
+    assert fq.levels["spiral"] == 1
+
+
+def test_table_is_fixed_decimal_and_names_the_limiting_criterion(ac):
+    text = fd.flying_qualities(ac.condition(5)).table()
+    line = next(ln for ln in text.splitlines() if ln.startswith("dutch roll    zeta_wn"))
+    assert "0.073" in line and line.rstrip().endswith("<")
+    assert "worst: Level 2" in text
+    html = fd.flying_qualities(ac.condition(5))._repr_html_()
+    assert html.count("<tr") == len(fd.flying_qualities(ac.condition(5)).criteria) + 1
+
+
+def test_missing_category_is_a_clear_error(ac, tmp_path):
+    src = open(ac.source, encoding="utf-8").read().replace('category = "C"', "")
+    f = tmp_path / "b747.toml"
+    f.write_text(src, encoding="utf-8")
+    fc = fd.load_aircraft(f).condition(2)
+    assert fc.category == ""
+    with pytest.raises(fd.InputError, match="category"):
+        fd.flying_qualities(fc)
+    assert fd.flying_qualities(fc, "C").levels == fd.flying_qualities(ac.condition(2)).levels
+
+
+def test_bad_category_in_data_file(ac, tmp_path):
+    src = open(ac.source, encoding="utf-8").read().replace('category = "C"', 'category = "D"')
+    f = tmp_path / "b747.toml"
+    f.write_text(src, encoding="utf-8")
+    with pytest.raises(fd.DataError, match="category"):
+        fd.load_aircraft(f)
+
+
+def test_criteria_file_is_complete_for_class_iii():
+    spec = _default_criteria()
+    for c in spec.criteria:
+        assert c.source.startswith("MIL-F-8785C"), c.key
+    keys = {(c.mode, c.quantity) for c in spec.criteria}
+    assert keys == {("short period", "zeta"), ("short period", "CAP"), ("short period", "wn"),
+                    ("phugoid", "zeta"), ("phugoid", "t_double"), ("dutch roll", "zeta"),
+                    ("dutch roll", "zeta_wn"), ("dutch roll", "wn"), ("roll", "tau"),
+                    ("spiral", "t_double")}
+    # the Category C omega_sp floors are flagged (issue 14: not confirmed)
+    wn = next(c for c in spec.criteria if (c.mode, c.quantity) == ("short period", "wn"))
+    assert wn.limits[("III", "C")].confirmed is False
+
+
+def test_malformed_criteria_file(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('[criteria.x]\nmode = "roll"\nquantity = "tau"\nunit = "s"\nsource = "s"\n'
+                 '[criteria.x.III.B]\nlevels = [[0, 1], [0, 2]]\n', encoding="utf-8")
+    with pytest.raises(fd.DataError, match=r"criteria\.x\.III\.B"):
+        load_criteria(f)
+
+
+# -- the map and the boundaries ----------------------------------------------------------
+
+def worst(levels, modes):
+    return max(levels[m] for m in modes)
+
+
+def test_map_agrees_with_flying_qualities_at_random_points(ac):
+    fc = ac.condition(5)
+    v1, v2 = np.linspace(-0.5, 0.05, 60), np.linspace(-0.05, 0.4, 50)
+    lmap = fd.flying_qualities_map(fc, "Cl_beta", v1, "Cn_beta", v2)
+    assert lmap.levels.shape == (50, 60)
+    rng = np.random.default_rng(14)
+    for i, j in zip(rng.integers(50, size=60), rng.integers(60, size=60)):
+        fq = fd.flying_qualities(fc.replace(Cl_beta=v1[j], Cn_beta=v2[i]))
+        assert lmap.levels[i, j] == worst(fq.levels, ("dutch roll", "roll", "spiral"))
+        assert lmap.mode_levels["dutch roll"][i, j] == fq.levels["dutch roll"]
+    assert len(np.unique(lmap.levels)) >= 3  # the map is not trivially constant
+
+
+def test_longitudinal_map_agrees(ac):
+    fc = ac.condition(9)
+    v1, v2 = np.linspace(0.3, -0.02, 25), np.linspace(-40, -5, 20)
+    lmap = fd.flying_qualities_map(fc, "static_margin", v1, "Cm_q", v2)
+    rng = np.random.default_rng(3)
+    for i, j in zip(rng.integers(20, size=30), rng.integers(25, size=30)):
+        fq = fd.flying_qualities(fc.with_static_margin(v1[j]).replace(Cm_q=v2[i]))
+        assert lmap.levels[i, j] == worst(fq.levels, ("short period", "phugoid"))
+
+
+def test_map_bad_input(ac):
+    fc = ac.condition(5)
+    with pytest.raises(fd.InputError, match="parameter2"):
+        fd.flying_qualities_map(fc, "Cl_beta", [0.1], "Cm_q", [1.0])
+    with pytest.raises(fd.InputError, match="parameter1"):
+        fd.flying_qualities_map(fc, "Clbeta", [0.1], "Cn_beta", [1.0])
+
+
+def test_level_boundaries_agree_with_a_dense_sweep(ac):
+    fc = ac.condition(5)
+    bounds = fd.level_boundaries(fc, "Cl_beta", (-0.5, 0.05), n=101)
+    assert bounds and all(isinstance(b, fd.LevelBoundary) for b in bounds)
+    values = np.linspace(-0.5, 0.05, 1101)
+    dense = [fd.flying_qualities(fc.replace(Cl_beta=v)).levels for v in values]
+    for mode in ("dutch roll", "roll", "spiral"):
+        lv = np.array([d[mode] for d in dense])
+        changes = values[1:][lv[1:] != lv[:-1]]
+        found = [b for b in bounds if b.mode == mode]
+        assert len(found) == len(changes), mode
+        for b, c in zip(found, changes):
+            assert abs(b.value - c) <= values[1] - values[0]
+            # the level on either side, just off the refined value
+            before = fd.flying_qualities(fc.replace(Cl_beta=b.value - 1e-7)).levels[mode]
+            after = fd.flying_qualities(fc.replace(Cl_beta=b.value + 1e-7)).levels[mode]
+            assert (before, after) == (b.from_level, b.to_level)
+
+
+def test_level_boundary_on_a_closed_form(ac):
+    # the roll time constant crosses 1.4 s exactly where the roll root is -1/1.4 1/s
+    fc = ac.condition(5)
+    (b,) = [b for b in fd.level_boundaries(fc, "Cl_p", (-0.5, -0.1)) if b.mode == "roll"
+            and b.quantity == "tau" and {b.from_level, b.to_level} == {1, 2}]
+    roll = [m for m in fd.modes(fd.lateral(fc.replace(Cl_p=b.value))) if m.name == "roll"][0]
+    assert roll.eigenvalue.real == pytest.approx(-1 / 1.4, abs=1e-8)
