@@ -1566,3 +1566,6 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
     if current is not None:
         drawn.update(current, current_names, value)
     return drawn
+
+
+from .plot_frequency import BodePlot, PoleZeroPlot, plot_bode, plot_pole_zero  # noqa: E402,F401
