@@ -90,6 +90,15 @@ def test_unknown_name_says_where_it_looked(tmp_path, monkeypatch):
     assert "'b74'" in message and str(tmp_path) in message and "b747" in message
 
 
+def test_import_flightdyn_stays_light():
+    """No scipy, no matplotlib at ``import flightdyn`` (benchmarks/bench_import.py times it)."""
+    code = ("import sys, flightdyn; "
+            "print(sorted({m.split('.')[0] for m in sys.modules} & {'scipy', 'matplotlib'}))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=ROOT, timeout=120, check=True).stdout.strip()
+    assert out == "[]", f"import flightdyn imports {out}: import it inside the function"
+
+
 # -- slow: the wheel in a fresh venv outside the repository ---------------------------------
 def _constraints() -> Path:
     value = os.environ.get(INSTALL_ENV, "")
