@@ -14,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .derivatives import dimensional_derivatives
+from ._checks import number
+from .aircraft import FlightCondition
+from .derivatives import as_derivatives
 from .errors import InputError
 from .modal import Mode, mode_from_eigenvalue, modes
 from .statespace import lateral, longitudinal
@@ -31,6 +33,7 @@ __all__ = [
     "bairstow",
     "compare",
     "approximation_table",
+    "ComparisonTable",
 ]
 
 
@@ -47,9 +50,12 @@ class Approximation:
     modes : tuple of Mode
         The approximate root(s) as Mode values (a pair, or one or two real roots).
     wn : float or None
-        Approximate natural frequency [rad/s] (None for a first-order mode).
+        Approximate natural frequency [rad/s] of an oscillatory approximation, as
+        ``modes[0].wn``; None when the approximate roots are real (a first-order
+        mode, or a quadratic with zeta >= 1), as for :class:`~flightdyn.modal.Mode`.
     zeta : float or None
-        Approximate damping ratio [-] (None for a first-order mode).
+        Approximate damping ratio [-], as ``modes[0].zeta``; None when the roots are
+        real.
     matrix : ndarray or None
         The reduced plant matrix, where the approximation has one [1/s].
     polynomial : ndarray or None
@@ -69,21 +75,27 @@ class Approximation:
         """The (first) approximate root [1/s]."""
         return self.modes[0].eigenvalue
 
+    @property
+    def oscillatory(self) -> bool:
+        """True if the approximate roots are a complex pair."""
+        return self.modes[0].oscillatory
+
 
 def _from_quadratic(name, equation, b1, b0, matrix=None) -> Approximation:
-    """lambda^2 + b1 lambda + b0 = 0, natural frequency sqrt(b0), 2 zeta wn = b1."""
-    roots = np.roots([1.0, b1, b0])
-    if b0 <= 0:
-        wn = zeta = None
-    else:
-        wn = math.sqrt(b0)
+    """lambda^2 + b1 lambda + b0 = 0: natural frequency sqrt(b0), 2 zeta wn = b1, for a
+    complex pair (b1^2 < 4 b0); two real roots otherwise (wn, zeta None, as for Mode)."""
+    b1, b0 = float(b1), float(b0)
+    if b1 * b1 < 4.0 * b0:  # a complex pair
+        wn = math.sqrt(b0)  # Eq. (5.56) of the quadratic
         zeta = b1 / (2.0 * wn)
-    pairs = [r for r in roots if r.imag > 0]
-    if pairs:
-        ms = (mode_from_eigenvalue(pairs[0], name=name),)
+        eta = math.sqrt(b0 - 0.25 * b1 * b1)
+        ms = (mode_from_eigenvalue(complex(-0.5 * b1, eta), name=name),)
     else:
-        ms = tuple(mode_from_eigenvalue(complex(r.real), name=name)
-                   for r in sorted(roots.real, key=abs, reverse=True))
+        wn = zeta = None
+        s = math.sqrt(0.25 * b1 * b1 - b0)
+        roots = (-0.5 * b1 - s, -0.5 * b1 + s)
+        ms = tuple(mode_from_eigenvalue(complex(r), name=name)
+                   for r in sorted(roots, key=abs, reverse=True))
     poly = np.array([1.0, b1, b0])
     return Approximation(name, equation, ms, wn, zeta, matrix, poly)
 
@@ -103,7 +115,7 @@ def short_period_approximation(fc, neglect_small: bool = True) -> Approximation:
         True: Z_wdot and Z_q neglected, Eq. (5.64), with wn and zeta of Eq. (5.67).
         False: the fuller reduced matrix of Eq. (5.61).
     """
-    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    d = as_derivatives(fc)
     if neglect_small:
         A = np.array([  # Eq. (5.64)
             [d.Z_w, d.u0],
@@ -125,7 +137,7 @@ def phugoid_approximation(fc) -> Approximation:
 
     wn = sqrt(-g0 Z_u / u0), zeta = -X_u / (2 wn).
     """
-    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    d = as_derivatives(fc)
     A = np.array([[d.X_u, -d.g0], [-d.Z_u / d.u0, 0.0]])  # Eq. (5.71)
     b1 = -d.X_u  # Eq. (5.72)
     b0 = -d.g0 * d.Z_u / d.u0  # Eq. (5.72); wn^2 of Eq. (5.73)
@@ -133,9 +145,24 @@ def phugoid_approximation(fc) -> Approximation:
 
 
 def lanchester_phugoid(fc) -> Approximation:
-    """Mach-free phugoid: wn = sqrt(2) g0/u0, zeta = C_D / (sqrt(2) C_L) (Eq. 5.76)."""
+    """Mach-free phugoid: wn = sqrt(2) g0/u0, zeta = C_D / (sqrt(2) C_L) (Eq. 5.76).
+
+    Parameters
+    ----------
+    fc : FlightCondition
+        Unlike the other approximations, not Derivatives: Eq. (5.76) is written in
+        the coefficients C_D and C_L (trim), which Derivatives do not carry.
+
+    Raises
+    ------
+    InputError
+        For anything but a FlightCondition.
+    """
     from .atmosphere import G0
 
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: lanchester_phugoid needs a FlightCondition (Eq. 5.76 uses "
+                         f"C_D and C_L), got {type(fc).__name__}")
     wn = math.sqrt(2.0) * G0 / fc.u0  # Eq. (5.76)
     zeta = fc.coefficients["CD"] / (math.sqrt(2.0) * fc.coefficients["CL"])  # Eq. (5.76)
     approx = _from_quadratic("phugoid", "5.76", 2.0 * zeta * wn, wn**2)
@@ -144,14 +171,14 @@ def lanchester_phugoid(fc) -> Approximation:
 
 def roll_approximation(fc) -> Approximation:
     """Rolling mode, lambda = (L_p + i_x N_p) / (1 - i_x i_z) (Eq. 5.102)."""
-    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    d = as_derivatives(fc)
     lam = (d.L_p + d.i_x * d.N_p) / (1.0 - d.i_x * d.i_z)  # Eq. (5.102)
     return _first_order("roll", "5.102", lam)
 
 
 def spiral_approximation(fc) -> Approximation:
     """Spiral mode, lambda = N_r - L_r N_v / L_v (Eq. 5.109)."""
-    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    d = as_derivatives(fc)
     if d.L_v == 0.0:
         raise InputError("spiral_approximation: L_v (Cl_beta) is zero; Eq. (5.109) needs it")
     lam = d.N_r - d.L_r * d.N_v / d.L_v  # Eq. (5.109)
@@ -169,8 +196,9 @@ def bairstow(a2: float, a1: float, a0: float) -> tuple[float, float, float]:
     (c2, c1, c0) : tuple of float
         Coefficients of that quadratic, highest power first (Eq. 5.118).
     """
+    a2, a1, a0 = number(a2, "a2"), number(a1, "a1"), number(a0, "a0")
     if a2 == 0:
-        raise InputError("bairstow: a2 = 0, the approximation lambda^2 = -a0/a2 fails")
+        raise InputError("a2: is 0, so Bairstow's approximation lambda^2 = -a0/a2 fails")
     return a2, a1 - a0 / a2, a0  # Eq. (5.118)
 
 
@@ -180,7 +208,7 @@ def dutch_roll_approximation(fc) -> Approximation:
     The cubic (5.114) of the reduced plant (5.113) is reduced to a quadratic by
     Bairstow's approximation (5.119): wn^2 of Eq. (5.120), 2 zeta wn of Eq. (5.121).
     """
-    d = dimensional_derivatives(fc) if not hasattr(fc, "X_u") else fc
+    d = as_derivatives(fc)
     u0 = d.u0
     A = np.array([  # Eq. (5.113)
         [0.0, 0.0, -u0],
@@ -229,8 +257,16 @@ def _pct(a, b):
     return None if a is None or b is None or b == 0 else 100.0 * (a - b) / b
 
 
+def _character(ms) -> str:
+    return "an oscillatory pair" if ms[0].oscillatory else (
+        "a real root" if len(ms) == 1 else f"{len(ms)} real roots")
+
+
 def compare(approx: Approximation, full_modes) -> Comparison:
     """Compare an approximation with the full-order mode of the same name.
+
+    Only like with like: an oscillatory approximation with the full pair, a real
+    approximate root with the (largest) full real root of that name.
 
     Parameters
     ----------
@@ -241,12 +277,32 @@ def compare(approx: Approximation, full_modes) -> Comparison:
     Raises
     ------
     InputError
-        If the full result has no mode of that name (e.g. the mode split).
+        If the full result has no mode of that name, if the approximation and the
+        full mode differ in character (a pair against real roots: the phugoid
+        approximation at condition 7, where the full phugoid has split), or if the
+        name covers full roots of both characters.
     """
+    if not isinstance(approx, Approximation):
+        raise InputError(f"approx: expected an Approximation, got {type(approx).__name__}")
+    try:
+        full_modes = tuple(full_modes)
+    except TypeError:
+        raise InputError("full_modes: expected a sequence of Mode (fd.modes(...))") from None
+    if not all(isinstance(m, Mode) for m in full_modes):
+        raise InputError("full_modes: expected a sequence of Mode (fd.modes(...))")
     full = [m for m in full_modes if m.name == approx.name]
     if not full:
         raise InputError(f"compare: the full model has no {approx.name!r} mode "
                          f"(it has {', '.join(m.name for m in full_modes)})")
+    kinds = {m.oscillatory for m in full}
+    if len(kinds) > 1:
+        raise InputError(f"compare: the full {approx.name} is both an oscillatory pair and "
+                         "real roots here, so there is no one mode to compare with")
+    if kinds != {approx.oscillatory}:
+        raise InputError(
+            f"compare: the {approx.name} approximation (Eq. {approx.equation}) is "
+            f"{_character(approx.modes)} but the full {approx.name} is {_character(full)} "
+            "at this condition; unlike roots cannot be compared")
     a = approx.modes[0]
     f = full[0]
     return Comparison(
@@ -256,15 +312,36 @@ def compare(approx: Approximation, full_modes) -> Comparison:
     )
 
 
-def approximation_table(fc) -> tuple[Comparison, ...]:
+class ComparisonTable(tuple):
+    """The rows of :func:`approximation_table` (a tuple of Comparison) and ``notes``:
+    one line per approximation left out, saying why."""
+
+    notes: tuple[str, ...] = ()
+
+    def __new__(cls, rows=(), notes=()):
+        self = super().__new__(cls, rows)
+        self.notes = tuple(notes)
+        return self
+
+
+def approximation_table(fc) -> ComparisonTable:
     """Every approximation of this module against the full plants of ``fc``.
 
-    Modes the full model does not have at this condition (e.g. an oscillatory
-    phugoid at condition 7) are left out.
+    An approximation whose full mode is missing or of another character (e.g. the
+    oscillatory phugoid approximations at condition 7, where the full phugoid is two
+    real roots) is left out, with a line in ``.notes`` that
+    :func:`~flightdyn.report.format_comparisons` prints under the table.
+
+    Returns
+    -------
+    ComparisonTable
+        A tuple of Comparison with a ``notes`` attribute (tuple of str).
     """
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
     lon = modes(longitudinal(fc))
     lat = modes(lateral(fc))
-    rows = []
+    rows, notes = [], []
     for approx, full in (
         (short_period_approximation(fc), lon),
         (phugoid_approximation(fc), lon),
@@ -275,6 +352,6 @@ def approximation_table(fc) -> tuple[Comparison, ...]:
     ):
         try:
             rows.append(compare(approx, full))
-        except InputError:
-            continue
-    return tuple(rows)
+        except InputError as exc:
+            notes.append("left out: " + str(exc).removeprefix("compare: "))
+    return ComparisonTable(rows, notes)

@@ -146,7 +146,11 @@ def modes_json(modes) -> str:
 
 
 def format_comparisons(comparisons, decimals: int = 4) -> str:
-    """Approximation vs full model: wn, zeta or root, and the percent errors."""
+    """Approximation vs full model: wn, zeta or root, and the percent errors.
+
+    Rows left out by :func:`~flightdyn.approximation_table` (its ``notes``) are
+    listed under the table, one "note:" line each.
+    """
     header = ("mode", "eq.", "approx", "full", "wn err %", "zeta err %", "root err %")
     rows = []
     for c in comparisons:
@@ -160,7 +164,9 @@ def format_comparisons(comparisons, decimals: int = 4) -> str:
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
               for i, h in enumerate(header)]
     fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths)).rstrip()  # noqa: E731
-    return "\n".join([fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows])
+    notes = [f"note: {n}" for n in getattr(comparisons, "notes", ())]  # approximation_table
+    return "\n".join([fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows]
+                     + notes)
 
 
 def format_derivatives(derivs, names, decimals: int = 4) -> str:

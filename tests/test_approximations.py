@@ -1,3 +1,4 @@
+import dataclasses
 import math
 
 import numpy as np
@@ -10,12 +11,18 @@ def test_short_period_eq_5_68(fc2):
     a = fd.short_period_approximation(fc2)
     # Eq. (5.68): wn = 0.897 (the notes' -M_alpha = 0.54 is rounded; we get 0.898)
     assert a.wn == pytest.approx(0.897, abs=1.5e-3)
-    # The notes get zeta = 0.612 with M_wdot rounded to -0.0002 (M_alphadot = -0.056).
-    # Unrounded M_wdot = -0.000244 gives M_alphadot = -0.068 and zeta = 0.617: we pin
-    # the unrounded value and check the notes' arithmetic separately below.
-    assert a.zeta == pytest.approx(0.6174, abs=5e-4)
-    notes_zeta = -(-0.4381 - 0.056 + (-168.5) / 279.1) / (2 * 0.897)
-    assert notes_zeta == pytest.approx(0.612, abs=5e-4)
+    # Eq. (5.67) written out from the derivatives: wn^2 = Z_w M_q - u0 M_w,
+    # 2 zeta wn = -(Z_w + M_q + u0 M_wdot) (an independent evaluation of the formula)
+    d = fd.dimensional_derivatives(fc2)
+    wn = math.sqrt(d.Z_w * d.M_q - d.u0 * d.M_w)
+    assert a.wn == pytest.approx(wn, rel=1e-12)
+    assert a.zeta == pytest.approx(-(d.Z_w + d.M_q + d.u0 * d.M_wdot) / (2 * wn), rel=1e-12)
+    # the notes get zeta = 0.612 with M_wdot rounded to -0.0002 as printed in (5.51) and
+    # wn rounded to 0.897 (we get 0.898: 0.1 %, so 7e-4 in zeta) on top of the printed
+    # rounding 5e-4: the code with that rounded derivative gives the notes' value
+    rounded = fd.short_period_approximation(dataclasses.replace(d, M_wdot=-0.0002))
+    assert rounded.zeta == pytest.approx(0.612, abs=1.2e-3)
+    assert a.zeta > rounded.zeta  # unrounded M_wdot = -0.000244 damps more
     # the quadratic and the 2x2 matrix of Eq. (5.64) agree
     lam = a.modes[0].eigenvalue
     assert np.min(np.abs(np.linalg.eigvals(a.matrix) - lam)) < 1e-12
@@ -57,8 +64,9 @@ def test_spiral_eq_5_110(fc2):
     # Eq. (5.110) prints -0.178 from L_v, N_v rounded to -0.0055, 0.0012; unrounded
     # (-0.00552, 0.00118) give -0.1785
     assert a.eigenvalue.real == pytest.approx(-0.178, abs=1e-3)
-    notes = -0.2314 - 0.2468 / -0.0055 * 0.0012
-    assert notes == pytest.approx(-0.178, abs=5e-4)
+    # with L_v, N_v as printed in (5.89) the code gives the notes' -0.178
+    d = dataclasses.replace(fd.dimensional_derivatives(fc2), L_v=-0.0055, N_v=0.0012)
+    assert fd.spiral_approximation(d).eigenvalue.real == pytest.approx(-0.178, abs=5e-4)
     c = fd.compare(a, fd.modes(fd.lateral(fc2)))
     assert c.ratio.real == pytest.approx(4, abs=0.3)  # "almost four times"
 
@@ -66,9 +74,14 @@ def test_spiral_eq_5_110(fc2):
 def test_dutch_roll_bairstow_eq_5_123_5_124(fc2):
     a = fd.dutch_roll_approximation(fc2)
     # Eq. (5.123) prints 0.620 from N_v rounded to 0.0012; unrounded 0.00118 gives 0.617
-    assert a.wn == pytest.approx(0.6169, abs=5e-4)
-    notes_wn = math.sqrt(279.1 * ((-1.0994) * 0.0012 - (-0.0055) * (-0.0933)) / (-1.0994 - 0.2314))
-    assert notes_wn == pytest.approx(0.620, abs=5e-4)
+    d = fd.dimensional_derivatives(fc2)
+    # Eq. (5.120) written out: wn^2 = u0 (L_v N_p - L_p N_v) / (-(L_p + N_r))
+    wn2 = d.u0 * (d.L_v * d.N_p - d.L_p * d.N_v) / (-(d.L_p + d.N_r))
+    assert a.wn == pytest.approx(math.sqrt(wn2), rel=1e-12)
+    assert a.wn == pytest.approx(0.617, abs=5e-4)
+    # with N_v = 0.0012 as printed in (5.89) the code gives the notes' 0.620
+    rounded = fd.dutch_roll_approximation(dataclasses.replace(d, N_v=0.0012))
+    assert rounded.wn == pytest.approx(0.620, abs=5e-4)
     assert a.zeta == pytest.approx(0.138, abs=5e-4)  # Eq. (5.124)
     c = fd.compare(a, fd.modes(fd.lateral(fc2)))
     assert c.wn_error == pytest.approx(-15, abs=3)  # "about 15 per cent less"
@@ -88,13 +101,68 @@ def test_bairstow_on_a_known_cubic():
         fd.bairstow(0.0, 1.0, 1.0)
 
 
-def test_approximation_table_every_condition(b747):
-    for fc in b747:
-        rows = fd.approximation_table(fc)
-        names = {r.name for r in rows}
-        assert {"short period", "roll", "spiral", "dutch roll"} <= names
-        text = fd.format_comparisons(rows)
-        assert "dutch roll" in text
+@pytest.mark.parametrize("number", ["2", "5", "7", "9", "10"])
+def test_approximation_table_compares_only_like_modes(b747, number):
+    # issue 10 item 3: no row sets a pair against a real root (condition 7: 539 %)
+    fc = b747.condition(number)
+    rows = fd.approximation_table(fc)
+    names = {r.name for r in rows}
+    assert {"short period", "roll", "spiral", "dutch roll"} <= names
+    full = {m.name: m for m in (*fd.modes(fd.longitudinal(fc)), *fd.modes(fd.lateral(fc)))}
+    for r in rows:
+        assert r.approx.oscillatory == r.full.oscillatory, r
+        assert r.full.name == r.name and full[r.name].oscillatory == r.full.oscillatory
+        if r.full.oscillatory:  # errors of like with like are bounded
+            assert r.eigenvalue_error < 100
+    text = fd.format_comparisons(rows)
+    assert "dutch roll" in text
+    assert len(rows) + len(rows.notes) == 6  # every approximation is a row or a note
+    for note in rows.notes:
+        assert f"note: {note}" in text
+
+
+def test_condition_7_phugoid_is_left_out_with_a_note(b747):
+    fc7 = b747.condition(7)
+    full = fd.modes(fd.longitudinal(fc7))
+    assert [m.oscillatory for m in full if m.name == "phugoid"] == [False, False]
+    for approx in (fd.phugoid_approximation(fc7), fd.lanchester_phugoid(fc7)):
+        assert approx.oscillatory
+        with pytest.raises(fd.InputError, match="oscillatory pair but the full phugoid is 2 "
+                                                "real roots"):
+            fd.compare(approx, full)
+    rows = fd.approximation_table(fc7)
+    assert "phugoid" not in {r.name for r in rows}
+    assert len(rows.notes) == 2 and all("phugoid" in n for n in rows.notes)
+    assert "539" not in fd.format_comparisons(rows)
+
+
+def test_approximation_and_mode_agree_on_wn_for_real_roots(fc2):
+    # issue 10 item 9: an overdamped quadratic has real roots, so wn and zeta are None
+    # as for a real Mode; an oscillatory one has Mode's wn and zeta
+    d = fd.dimensional_derivatives(fc2)
+    stiff = fd.short_period_approximation(dataclasses.replace(d, M_q=-20.0))  # zeta > 1
+    assert not stiff.oscillatory and stiff.wn is None and stiff.zeta is None
+    assert all(m.wn is None and m.eigenvalue.imag == 0 for m in stiff.modes)
+    # the two real roots are those of the quadratic (5.65)
+    b1 = -(d.Z_w - 20.0 + d.u0 * d.M_wdot)
+    b0 = d.Z_w * -20.0 - d.u0 * d.M_w
+    roots = np.sort(np.roots([1.0, b1, b0]).real)
+    np.testing.assert_allclose(np.sort([m.eigenvalue.real for m in stiff.modes]), roots)
+    sp = fd.short_period_approximation(fc2)
+    assert sp.oscillatory and sp.wn == sp.modes[0].wn and sp.zeta == pytest.approx(
+        sp.modes[0].zeta, rel=1e-12)
+
+
+def test_lanchester_needs_a_flight_condition(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    for f in (fd.short_period_approximation, fd.phugoid_approximation, fd.roll_approximation,
+              fd.spiral_approximation, fd.dutch_roll_approximation):
+        assert f(d).eigenvalue == f(fc2).eigenvalue  # the family takes both
+    with pytest.raises(fd.InputError, match="^fc: lanchester_phugoid needs a FlightCondition"):
+        fd.lanchester_phugoid(d)
+    for f in (fd.short_period_approximation, fd.lanchester_phugoid, fd.approximation_table):
+        with pytest.raises(fd.InputError, match="^fc"):
+            f("fc2")
 
 
 def test_compare_without_the_mode_is_a_clear_error(fc2):
