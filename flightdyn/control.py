@@ -50,6 +50,8 @@ __all__ = [
     "gain_critical_values",
     "gain_for_damping",
     "closed_loop_modes",
+    "closed_loop_levels",
+    "gain_for_level",
     "short_period_plant",
     "WASHOUT",
 ]
@@ -809,6 +811,121 @@ def gain_for_damping(plant: StateSpace, bounds, mode: str = "dutch roll",
     from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
 
     return float(brentq(f, g[i - 1], g[i], xtol=1e-10))
+
+
+def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
+                       output: str = "r", input: str = "delta_r",
+                       washout: float | None = None, aircraft_class: str = "III") -> dict:
+    """MIL-F-8785C Levels of the lateral modes of a closed loop (:func:`feedback`).
+
+    The modes of :func:`closed_loop_modes` rated with :func:`flightdyn.rate_mode`:
+    Dutch roll zeta, zeta wn = -Re(lambda) [1/s], wn [rad/s] and |phi/beta| (from its
+    eigenvector, beta = v/u0, Eq. 5.100); roll tau_R = -1/lambda_R [s]; spiral time to
+    double ln 2 / lambda [s] (inf for a stable spiral, Eq. 5.26).
+
+    Parameters
+    ----------
+    plant : StateSpace
+        A lateral plant, ``fd.lateral(fc)`` or ``fd.lateral(fc).scaled()``.
+    gain, output, input, washout
+        As for :func:`feedback`.
+    category : {'A', 'B', 'C'}
+        Flight-phase category (the 747's cruise conditions 5-10 are B).
+    aircraft_class : str
+
+    Returns
+    -------
+    dict
+        {mode name: {quantity: level, ..., 'mode': worst level}} for the modes named
+        'dutch roll', 'roll' and 'spiral' (a mode coupled with the washout root, e.g.
+        'roll-washout', is not rated and is left out).
+    """
+    from .flying_qualities import rate_mode
+
+    sys = _plant(plant)
+    if "phi" not in sys.states:
+        raise InputError("plant: closed_loop_levels needs a lateral plant (states with phi)")
+    ms = closed_loop_modes(sys, gain, output, input, washout)
+    kb, fb = state_conversion(sys.states, "beta", sys.u0)
+    kp = sys.states.index("phi")
+    out = {}
+    for m in ms:
+        lam = complex(m.eigenvalue)
+        if m.name == "dutch roll" and m.oscillatory:
+            v = np.asarray(m.vector)
+            phi_beta = abs(v[kp]) / max(abs(fb * v[kb]), 1e-300)
+            out[m.name] = rate_mode(m.name, category, aircraft_class, zeta=m.zeta,
+                                    zeta_wn=-lam.real, wn=m.wn, phi_beta=phi_beta)
+        elif m.name == "roll":
+            tau = -1.0 / lam.real if lam.real < 0 else math.inf  # tau_R = -1/lambda_R
+            out[m.name] = rate_mode(m.name, category, aircraft_class, tau=tau)
+        elif m.name == "spiral":
+            t2 = math.log(2.0) / lam.real if lam.real > 0 else math.inf  # Eq. (5.26)
+            out[m.name] = rate_mode(m.name, category, aircraft_class, t_double=t2)
+    return out
+
+
+def gain_for_level(plant: StateSpace, bounds, mode: str = "dutch roll", level: int = 1,
+                   category: str = "B", output: str = "r", input: str = "delta_r",
+                   washout: float | None = None, aircraft_class: str = "III",
+                   n: int = 121) -> float:
+    """The first gain, from ``bounds[0]`` towards ``bounds[1]``, where a closed-loop mode
+    is rated ``level`` or better by :func:`closed_loop_levels` (MIL-F-8785C).
+
+    Unlike :func:`gain_for_damping` with fixed numbers, this applies every criterion
+    of the mode as the flying-qualities data file states it (for the Dutch roll: zeta,
+    zeta wn with its rise for large |phi/beta|, wn).
+
+    Parameters
+    ----------
+    plant : StateSpace
+        A lateral plant.
+    bounds : (float, float)
+        (start, stop) gains, e.g. (0, -3).
+    mode : str
+        'dutch roll', 'roll' or 'spiral'.
+    level : int
+        1, 2 or 3.
+    category, output, input, washout, aircraft_class
+        As for :func:`closed_loop_levels`.
+    n : int
+        Samples of the range before the bisection (to 1e-10) of the first step that
+        reaches the level.
+
+    Returns
+    -------
+    float
+        The gain [input unit per output unit].
+
+    Raises
+    ------
+    InputError
+        If no sampled gain reaches the level.
+    """
+    try:
+        start, stop = (float(x) for x in bounds)
+    except (TypeError, ValueError):
+        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
+    if not (math.isfinite(start) and math.isfinite(stop)) or start == stop:
+        raise InputError(f"bounds: expected two different finite gains, got {bounds!r}")
+
+    def ok(K):
+        rated = closed_loop_levels(plant, K, category, output, input, washout, aircraft_class)
+        return mode in rated and rated[mode]["mode"] <= level
+
+    g = np.linspace(start, stop, max(int(n), 2))
+    passing = (i for i, K in enumerate(g) if ok(K))
+    i = next(passing, None)
+    if i is None:
+        raise InputError(f"bounds: no gain in {bounds!r} makes the {mode} Level {level} "
+                         f"(category {category})")
+    if i == 0:
+        return float(g[0])
+    lo, hi = float(g[i - 1]), float(g[i])  # lo fails, hi passes
+    while abs(hi - lo) > 1e-10:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if ok(mid) else (mid, hi)
+    return hi
 
 
 # -- the short-period approximation as a plant -----------------------------------------------

@@ -468,3 +468,34 @@ def test_alpha_on_the_dimensional_plant_is_w_over_u0(lon):
     np.testing.assert_allclose(a(s), b(s), rtol=1e-9)
     np.testing.assert_allclose(a(s), w(s) / lon.u0, rtol=1e-12)
     assert a.output == "alpha" and a.output_unit == "rad" and w.output_unit == "ft/s"
+
+
+def test_closed_loop_levels_at_zero_gain_are_the_flying_qualities(b747):
+    """K = 0: the same lateral Levels as fd.flying_qualities of the condition (its own
+    computation from fd.modes of the plant)."""
+    for cond in ("5", "7", "9", "10"):
+        fc = b747.condition(cond)
+        rated = fd.closed_loop_levels(fd.lateral(fc), 0.0, category=fc.category)
+        fq = fd.flying_qualities(fc).levels
+        for mode in ("dutch roll", "roll", "spiral"):
+            assert rated[mode]["mode"] == fq[mode], (cond, mode)
+
+
+def test_gain_for_level_condition_9(b747):
+    """Condition 9 (Category B): the bare Dutch roll is Level 3; the returned gain makes
+    it Level 1 and 0.1 % less gain does not. Checked with fd.rate_mode on numpy
+    eigenvalues of the closed loop (the Dutch roll: the pair of largest frequency)."""
+    lat = fd.lateral(b747.condition(9))
+    assert fd.closed_loop_levels(lat, 0.0)["dutch roll"]["mode"] == 3
+    K = fd.gain_for_level(lat, (0.0, -3.0), washout=3.0)
+
+    def level(gain):
+        A = fd.feedback(lat.scaled(), "r", "delta_r", gain, 3.0).A
+        lam, vec = np.linalg.eig(A)
+        i = int(np.argmax(np.where(lam.imag > 0, lam.imag, -1)))
+        z, wn = -lam[i].real / abs(lam[i]), abs(lam[i])
+        phi_beta = abs(vec[2, i]) / abs(vec[0, i])
+        return fd.rate_mode("dutch roll", "B", zeta=z, zeta_wn=-lam[i].real, wn=wn,
+                            phi_beta=phi_beta)["mode"]
+
+    assert level(K) == 1 and level(0.999 * K) > 1
