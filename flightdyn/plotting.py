@@ -1569,3 +1569,11 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
 
 
 from .plot_frequency import BodePlot, PoleZeroPlot, plot_bode, plot_pole_zero  # noqa: E402,F401
+from .plot_levels import (  # noqa: E402,F401  (flying qualities, issue 14)
+    CapPlot,
+    DesignMapPlot,
+    LevelRegions,
+    plot_cap,
+    plot_design_map,
+    plot_level_regions,
+)

@@ -1,0 +1,480 @@
+"""Flying-qualities figures: Level regions on the s-plane, the CAP thumbprint, the
+lateral design map (issue 14).
+
+Plot functions take flightdyn's results (:class:`flightdyn.LevelMap`,
+:class:`flightdyn.FlightCondition`) and the criteria file; the only computation is the
+geometry of the limits. They draw on the axes given or on a new
+:class:`matplotlib.figure.Figure` outside pyplot, and return an object holding what they
+drew with ``update(...)`` (same artists, new data), ``animated`` (the artists an update
+changes), ``stale_static`` and, for the region overlay, ``set_visible`` so an explorer
+can switch it on and off (the objects of :mod:`flightdyn.plotting` behave the same way).
+
+Level colours: Level 1 green, Level 2 yellow, Level 3 orange, beyond Level 3 red
+(:data:`LEVEL_COLORS`). Region patches are light (alpha 0.18 by default), drawn under the
+roots and loci (zorder 0.5), and added without changing the axes' data limits.
+
+Importing this module changes no global state (no rcParams, no style, no pyplot).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+
+import numpy as np
+from matplotlib.colors import BoundaryNorm, ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Polygon
+
+from .errors import InputError
+from .flying_qualities import (
+    BEYOND_LEVEL_3,
+    CATEGORIES,
+    MODES,
+    LevelMap,
+    Specification,
+    load_criteria,
+    n_alpha,
+)
+
+__all__ = [
+    "LEVEL_COLORS",
+    "LevelRegions",
+    "CapPlot",
+    "DesignMapPlot",
+    "level_region_vertices",
+    "cap_region_vertices",
+    "plot_level_regions",
+    "plot_cap",
+    "plot_design_map",
+]
+
+#: Fill colour of each level (4: beyond Level 3).
+LEVEL_COLORS = {1: "#2ca02c", 2: "#f2c80f", 3: "#ff7f0e", BEYOND_LEVEL_3: "#d62728"}
+_RADIUS = 50.0  # [1/s] outer edge of the drawn regions (clipped by the axes)
+_N_ARC = 121
+
+
+class _Plot:
+    figure: Figure
+    owns_figure: bool = False
+    stale_static: bool = False
+
+    @property
+    def animated(self) -> list:
+        return []
+
+    def _repr_png_(self):
+        if not self.owns_figure:
+            return None
+        buf = io.BytesIO()
+        self.figure.savefig(buf, format="png")
+        return buf.getvalue()
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__}>"
+
+
+def _axes(ax, figsize):
+    if ax is not None:
+        return ax, False
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = Figure(figsize=figsize, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig.add_subplot(), True
+
+
+def _spec(criteria):
+    return load_criteria() if criteria is None else criteria
+
+
+def _check(mode, category):
+    if mode not in MODES:
+        raise InputError(f"mode: expected one of {', '.join(MODES)}, got {mode!r}")
+    if category not in CATEGORIES:
+        raise InputError(f"category: expected 'A', 'B' or 'C', got {category!r}")
+
+
+# -- geometry of the limits ----------------------------------------------------------
+
+def _limits(spec: Specification, mode, category, aircraft_class, fc):
+    """Per level k (0-2): dict of the s-plane limits of a mode.
+
+    zeta (lo, hi), wn (lo, hi) [rad/s], zwn_lo (function of wn) [rad/s], re (lo, hi) [1/s].
+    """
+    out = [dict(zeta=(-math.inf, math.inf), wn=(0.0, math.inf), zwn=None,
+                re=(-math.inf, math.inf)) for _ in range(3)]
+    na = n_alpha(fc) if fc is not None else None
+    phi_beta = 0.0
+    if fc is not None and mode == "dutch roll":
+        from .flying_qualities import flying_qualities
+
+        pb = flying_qualities(fc, category, aircraft_class, spec).phi_beta
+        phi_beta = 0.0 if not math.isfinite(pb) else pb
+    for c, lim in spec.applicable(mode, aircraft_class, category):
+        for k, (lo, hi) in enumerate(lim.levels):
+            o = out[k]
+            if c.quantity == "zeta":
+                o["zeta"] = (max(o["zeta"][0], lo), min(o["zeta"][1], hi))
+            elif c.quantity == "wn":
+                o["wn"] = (max(o["wn"][0], lo), min(o["wn"][1], hi))
+            elif c.quantity == "CAP" and na is not None:
+                w_lo = math.sqrt(max(lo, 0.0) * na) if math.isfinite(lo) else 0.0
+                w_hi = math.sqrt(hi * na) if math.isfinite(hi) else math.inf
+                o["wn"] = (max(o["wn"][0], w_lo), min(o["wn"][1], w_hi))  # wn^2 = CAP n/a
+            elif c.quantity == "zeta_wn":
+                slope = c.phi_beta_slope[k] if c.phi_beta_threshold is not None else 0.0
+                thr = c.phi_beta_threshold or 0.0
+                cap = c.zeta_need_not_exceed.get(aircraft_class)
+
+                def zwn(w, lo=lo, slope=slope, thr=thr, cap=cap):
+                    m = lo + slope * np.maximum(w**2 * phi_beta - thr, 0.0)  # 3.3.1.1
+                    return np.minimum(m, cap * w) if cap is not None else m
+                o["zwn"] = zwn
+            elif c.quantity == "tau":
+                o["re"] = (-math.inf, -1.0 / hi if math.isfinite(hi) else 0.0)  # Re = -1/tau
+            elif c.quantity == "t_double":
+                o["re"] = (-math.inf, math.log(2.0) / lo if lo > 0 else math.inf)
+    return out
+
+
+def level_region_vertices(mode: str, category: str, level: int, aircraft_class: str = "III",
+                          fc=None, criteria: Specification | None = None,
+                          radius: float = _RADIUS) -> list[np.ndarray]:
+    """Polygons (in the s-plane: x = Re lambda [1/s], y = Im lambda [rad/s]) of the
+    region where a mode's roots meet the limits of ``level`` (1 or 2).
+
+    Second-order modes (short period, phugoid, Dutch roll): the set of roots
+    lambda = -zeta wn +/- i wn sqrt(1 - zeta^2) (Eq. 5.21) with zeta and wn within the
+    limits (the short period's CAP range becomes a wn range sqrt(CAP n/alpha) when
+    ``fc`` gives n/alpha; the Dutch roll's zeta*wn minimum uses fc's |phi/beta|, else 0),
+    as two polygons (upper and lower half-planes). First-order modes: a band of Re
+    lambda (roll: Re <= -1/tau_R max; spiral: Re <= ln 2 / T_2 min). Empty list if the
+    level's limits leave no complex root.
+    """
+    _check(mode, category)
+    if level not in (1, 2, 3):
+        raise InputError(f"level: expected 1, 2 or 3, got {level!r}")
+    lim = _limits(_spec(criteria), mode, category, aircraft_class, fc)[level - 1]
+    if mode in ("roll", "spiral"):
+        hi = min(lim["re"][1], radius)
+        return [np.array([[-radius, -radius], [hi, -radius], [hi, radius], [-radius, radius]])]
+    z_lo, z_hi = max(lim["zeta"][0], 0.0), min(lim["zeta"][1], 1.0)
+    w_lo, w_hi = max(lim["wn"][0], 1e-9), min(lim["wn"][1], radius)
+    if z_lo >= z_hi or w_lo >= w_hi:
+        return []
+    w = np.geomspace(w_lo, w_hi, _N_ARC)
+    zl = np.full_like(w, z_lo)
+    if lim["zwn"] is not None:
+        zl = np.maximum(zl, lim["zwn"](w) / w)
+    keep = zl < z_hi
+    if not keep.any():
+        return []
+    w, zl = w[keep], zl[keep]
+    # boundary in (wn, zeta): lower edge out, the arc at the largest wn, upper edge back,
+    # the arc at the smallest wn
+    arc_hi = np.linspace(zl[-1], z_hi, _N_ARC // 4)
+    arc_lo = np.linspace(z_hi, zl[0], _N_ARC // 4)
+    W = np.concatenate([w, np.full(arc_hi.size, w[-1]), w[::-1], np.full(arc_lo.size, w[0])])
+    Z = np.concatenate([zl, arc_hi, np.full(w.size, z_hi), arc_lo])
+    x = -Z * W  # Eq. (5.21): Re = -zeta wn
+    y = W * np.sqrt(np.clip(1.0 - Z**2, 0.0, None))
+    upper = np.column_stack([x, y])
+    lower = np.column_stack([x, -y])
+    return [upper, lower]
+
+
+def cap_region_vertices(category: str, level: int, aircraft_class: str = "III",
+                        criteria: Specification | None = None,
+                        n_alpha_range=(1.0, 100.0)) -> np.ndarray:
+    """Polygon (x = n/alpha [g/rad], y = omega_sp [rad/s]) of the CAP thumbprint region
+    of ``level``: CAP_min <= omega^2 / (n/alpha) <= CAP_max and omega >= the omega_sp floor."""
+    _check("short period", category)
+    lim = {"CAP": (0.0, math.inf), "wn": (0.0, math.inf)}
+    for c, li in _spec(criteria).applicable("short period", aircraft_class, category):
+        if c.quantity in lim:
+            lo, hi = li.levels[level - 1]
+            lim[c.quantity] = (max(lo, 0.0), hi)
+    (c_lo, c_hi), (w_lo, _) = lim["CAP"], lim["wn"]
+    x = np.geomspace(*n_alpha_range, 200)
+    lower = np.maximum(np.sqrt(c_lo * x), w_lo)
+    upper = np.sqrt(c_hi * x) if math.isfinite(c_hi) else np.full_like(x, 1e3)
+    keep = upper > lower
+    x, lower, upper = x[keep], lower[keep], upper[keep]
+    return np.column_stack([np.concatenate([x, x[::-1]]), np.concatenate([lower, upper[::-1]])])
+
+
+# -- level regions on the s-plane -------------------------------------------------------
+
+class LevelRegions(_Plot):
+    """Level 1 / 2 regions of one mode on an s-plane axes (an overlay).
+
+    Attributes
+    ----------
+    ax : Axes
+    mode, category, aircraft_class : str
+    patches : dict
+        {level: [Polygon, ...]}.
+    artists : list
+        Every patch (``set_visible`` toggles them all).
+    """
+
+    def __init__(self, ax, owns, mode, category, aircraft_class, fc, criteria, levels, alpha):
+        self.ax, self.figure, self.owns_figure = ax, ax.figure, owns
+        self.mode, self.category, self.aircraft_class = mode, category, aircraft_class
+        self.levels, self.criteria = tuple(levels), criteria
+        self.patches: dict[int, list] = {}
+        for level in sorted(self.levels, reverse=True):  # Level 1 drawn on top
+            self.patches[level] = []
+            for _ in range(2 if mode not in ("roll", "spiral") else 1):
+                p = Polygon(np.zeros((3, 2)), closed=True, facecolor=LEVEL_COLORS[level],
+                            edgecolor=LEVEL_COLORS[level], alpha=alpha, linewidth=0.6,
+                            zorder=0.5, label=f"{mode} Level {level}")
+                ax.add_artist(p)  # add_artist: the region does not change the data limits
+                p.set_clip_on(True)
+                p.set_clip_path(ax.patch)
+                self.patches[level].append(p)
+        self.update(fc=fc)
+
+    @property
+    def artists(self) -> list:
+        return [p for ps in self.patches.values() for p in ps]
+
+    def __iter__(self):
+        return iter(self.artists)
+
+    def set_visible(self, visible: bool) -> None:
+        """Show or hide the regions (no redraw; the caller draws)."""
+        for p in self.artists:
+            p.set_visible(bool(visible))
+        self.stale_static = True
+
+    @property
+    def visible(self) -> bool:
+        return bool(self.artists) and self.artists[0].get_visible()
+
+    def update(self, fc=None, category: str | None = None) -> None:
+        """Recompute the regions (a new condition's n/alpha or |phi/beta|, or category)."""
+        if category is not None:
+            _check(self.mode, category)
+            self.category = category
+        for level, ps in self.patches.items():
+            polys = level_region_vertices(self.mode, self.category, level, self.aircraft_class,
+                                          fc, self.criteria)
+            for k, p in enumerate(ps):
+                if k < len(polys):
+                    p.set_xy(polys[k])
+                    p.set_visible(p.get_visible())
+                else:
+                    p.set_xy(np.zeros((3, 2)))  # empty region
+        self.stale_static = True
+
+    def legend_handles(self) -> list:
+        return [Patch(facecolor=LEVEL_COLORS[lv], alpha=0.4, label=f"{self.mode} Level {lv}")
+                for lv in sorted(self.patches)]
+
+    def remove(self) -> None:
+        for p in self.artists:
+            p.remove()
+        self.patches = {}
+
+
+def plot_level_regions(ax=None, mode: str = "dutch roll", category: str = "B",
+                       aircraft_class: str = "III", *, fc=None,
+                       criteria: Specification | None = None, levels=(1, 2),
+                       alpha: float = 0.18) -> LevelRegions:
+    """Shade the Level 1 / 2 regions of one mode on an s-plane axes.
+
+    Short period: the zeta sector (Table IV) within the omega_sp limits (floors and,
+    with ``fc``, CAP = omega^2 / (n/alpha) from Figs. 1-3); Dutch roll: the zeta ray,
+    the zeta*omega_n line and the omega_n circle of Table VI; roll: Re lambda <=
+    -1/tau_R (Table VII); spiral: Re lambda <= ln 2 / T_2 (Table VIII, right
+    half-plane); phugoid: the zeta sector (3.2.1.2).
+
+    Parameters
+    ----------
+    ax : Axes, optional
+        An existing s-plane (e.g. of :func:`flightdyn.plotting.plot_roots` or
+        :func:`~flightdyn.plotting.plot_root_locus`); the regions do not change its
+        limits. Default: a new figure.
+    mode : str
+    category : {'A', 'B', 'C'}
+    aircraft_class : str
+    fc : FlightCondition, optional
+        Gives n/alpha (short period CAP) and |phi/beta| (Dutch roll); without it the
+        CAP limits are not drawn and |phi/beta| is taken as 0.
+    levels : tuple of int
+    alpha : float
+        Fill opacity.
+
+    Returns
+    -------
+    LevelRegions
+        ``.artists`` (patches), ``.set_visible(bool)``, ``.update(fc=, category=)``.
+    """
+    _check(mode, category)
+    ax, owns = _axes(ax, (6.0, 4.5))
+    regions = LevelRegions(ax, owns, mode, category, aircraft_class, fc, criteria, levels, alpha)
+    if owns:
+        ax.set_xlabel("Re λ [1/s]")
+        ax.set_ylabel("Im λ [rad/s]")
+        ax.axhline(0, color="0.6", lw=0.6)
+        ax.axvline(0, color="0.6", lw=0.6)
+        ax.set_xlim(-2.0, 0.5)
+        ax.set_ylim(-2.0, 2.0)
+        ax.set_title(f"{mode}: Class {aircraft_class}, Category {category}")
+        ax.legend(handles=regions.legend_handles(), loc="upper left", fontsize="small")
+    return regions
+
+
+# -- CAP thumbprint ----------------------------------------------------------------------
+
+class CapPlot(_Plot):
+    """omega_sp vs n/alpha with the CAP level regions and the current point."""
+
+    def __init__(self, ax, owns, point, regions, label):
+        self.ax, self.figure, self.owns_figure = ax, ax.figure, owns
+        self.point, self.regions, self.label = point, regions, label
+
+    @property
+    def animated(self) -> list:
+        return [self.point, self.label]
+
+    def update(self, fc) -> None:
+        """Move the point to another condition."""
+        x, y = _cap_point(fc)
+        self.point.set_data([x], [y])
+        self.label.set_position((x, y))
+        self.label.set_text(f"  CAP = {y**2 / x:.3f}")
+
+
+def _cap_point(fc):
+    from .modal import modes
+    from .statespace import longitudinal
+
+    sp = [m for m in modes(longitudinal(fc)) if m.name == "short period"]
+    l1, l2 = (sp[0].eigenvalue, sp[0].eigenvalue.conjugate()) if sp[0].oscillatory else \
+        (sp[0].eigenvalue, sp[-1].eigenvalue)
+    w = math.sqrt(max(float(np.real(l1 * l2)), 0.0))  # omega_sp (Eq. 5.56)
+    return n_alpha(fc), w
+
+
+def plot_cap(fc=None, ax=None, category: str | None = None, aircraft_class: str = "III",
+             criteria: Specification | None = None, n_alpha_range=(1.0, 100.0),
+             wn_range=(0.1, 10.0)) -> CapPlot:
+    """The CAP "thumbprint" of MIL-F-8785C Figs. 1-3: omega_sp [rad/s] against n/alpha
+    [g/rad], log-log, the Level 1 and 2 regions (lines of constant CAP = omega_sp^2 /
+    (n/alpha) and the omega_sp floors), and the condition's point.
+
+    Parameters
+    ----------
+    fc : FlightCondition, optional
+        The point drawn (its short period and n/alpha); its category is the default.
+    category : {'A', 'B', 'C'}, optional
+    """
+    cat = category if category is not None else (fc.category if fc is not None else "")
+    _check("short period", cat)
+    ax, owns = _axes(ax, (5.5, 4.5))
+    regions = {}
+    for level in (2, 1):
+        xy = cap_region_vertices(cat, level, aircraft_class, criteria, n_alpha_range)
+        p = Polygon(xy, closed=True, facecolor=LEVEL_COLORS[level], edgecolor=LEVEL_COLORS[level],
+                    alpha=0.25, lw=1.0, zorder=0.5, label=f"Level {level}")
+        ax.add_patch(p)
+        regions[level] = p
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(*n_alpha_range)
+    ax.set_ylim(*wn_range)
+    ax.set_xlabel("n/α [g/rad]")
+    ax.set_ylabel("ω_sp [rad/s]")
+    ax.set_title(f"CAP, Class {aircraft_class}, Category {cat}")
+    point, = ax.plot([], [], "o", color="k", ms=6, zorder=3, label="condition")
+    label = ax.text(1, 1, "", fontsize="small", va="center", zorder=3)
+    plot = CapPlot(ax, owns, point, regions, label)
+    if fc is not None:
+        plot.update(fc)
+    ax.legend(loc="lower right", fontsize="small")
+    return plot
+
+
+# -- the lateral design map ----------------------------------------------------------------
+
+class DesignMapPlot(_Plot):
+    """Worst level over a plane of two coefficients, the nominal point and the loci."""
+
+    def __init__(self, ax, owns, image, nominal, lines, marks):
+        self.ax, self.figure, self.owns_figure = ax, ax.figure, owns
+        self.image, self.nominal, self.lines, self.marks = image, nominal, lines, marks
+
+    @property
+    def animated(self) -> list:
+        return [self.image, self.nominal]
+
+    def update(self, level_map: LevelMap, point=None) -> None:
+        """New levels (same grid) and/or a new point (x, y)."""
+        self.image.set_data(level_map.levels)
+        x, y = level_map.nominal if point is None else point
+        self.nominal.set_data([x], [y])
+
+
+_CMAP = ListedColormap([LEVEL_COLORS[k] for k in (1, 2, 3, BEYOND_LEVEL_3)])
+_NORM = BoundaryNorm([0.5, 1.5, 2.5, 3.5, 4.5], _CMAP.N)
+
+
+def _label(name: str) -> str:
+    base, _, sub = name.partition("_")
+    return f"$C_{{{base[1:]}_{{\\{sub}}}}}$" if sub in ("beta", "alpha") else name
+
+
+def plot_design_map(level_map: LevelMap, ax=None, loci=None, boundaries=(),
+                    alpha: float = 0.75) -> DesignMapPlot:
+    """The worst level over the plane of two coefficients (Section 5.3.5 as a picture).
+
+    Parameters
+    ----------
+    level_map : LevelMap
+        From :func:`flightdyn.flying_qualities_map`.
+    ax : Axes, optional
+    loci : dict, optional
+        {parameter: (lo, hi)}: the sweeps of Figs. 5.11 / 5.12 drawn as lines through the
+        nominal point (a sweep of the x parameter is a horizontal line).
+    boundaries : iterable of LevelBoundary
+        Marked on the loci lines (from :func:`flightdyn.level_boundaries`).
+    """
+    if not isinstance(level_map, LevelMap):
+        raise InputError(f"level_map: expected a LevelMap, got {type(level_map).__name__}")
+    ax, owns = _axes(ax, (6.5, 5.0))
+    v1, v2 = level_map.values1, level_map.values2
+    image = ax.pcolormesh(v1, v2, level_map.levels, cmap=_CMAP, norm=_NORM, alpha=alpha,
+                          shading="nearest", zorder=0.5, rasterized=True)
+    p1, p2 = level_map.parameters
+    x0, y0 = level_map.nominal
+    lines, marks = [], []
+    for name, (lo, hi) in (loci or {}).items():
+        if name == p1:
+            ln = ax.plot([lo, hi], [y0, y0], "-", color="k", lw=1.2, zorder=2)[0]
+        elif name == p2:
+            ln = ax.plot([x0, x0], [lo, hi], "-", color="k", lw=1.2, zorder=2)[0]
+        else:
+            raise InputError(f"loci: {name!r} is not one of the map's parameters {p1}, {p2}")
+        lines.append(ln)
+    for b in boundaries:
+        xy = (b.value, y0) if b.parameter == p1 else (x0, b.value)
+        marks.append(ax.plot(*xy, "|" if b.parameter == p1 else "_", color="k", ms=10,
+                             mew=1.5, zorder=3)[0])
+    nominal, = ax.plot([x0], [y0], "*", color="k", ms=12, zorder=4, label="nominal")
+    ax.set_xlim(v1.min(), v1.max())
+    ax.set_ylim(v2.min(), v2.max())
+    ax.set_xlabel(_label(p1))
+    ax.set_ylabel(_label(p2))
+    ax.set_title(f"worst {level_map.axis} level, Class {level_map.aircraft_class}, "
+                 f"Category {level_map.category}", fontsize="medium")
+    handles = [Patch(facecolor=LEVEL_COLORS[k], alpha=alpha,
+                     label="beyond Level 3" if k == BEYOND_LEVEL_3 else f"Level {k}")
+               for k in (1, 2, 3, BEYOND_LEVEL_3)]
+    handles.append(Line2D([], [], marker="*", color="k", ls="", ms=10, label="nominal"))
+    ax.legend(handles=handles, loc="best", fontsize="small", framealpha=0.85)
+    return DesignMapPlot(ax, owns, image, nominal, lines, marks)
