@@ -1568,6 +1568,18 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
     return drawn
 
 
+from .plot_flightpath import (  # noqa: E402,F401  (flight paths, issue 16)
+    GroundTrackPlot,
+    ModeMotionPlot,
+    RearViewPlot,
+    VerticalPathPlot,
+    animate_mode,
+    mode_animation_html,
+    plot_ground_track,
+    plot_mode_motion,
+    plot_rear_view,
+    plot_vertical_path,
+)
 from .plot_frequency import BodePlot, PoleZeroPlot, plot_bode, plot_pole_zero  # noqa: E402,F401
 from .plot_levels import (  # noqa: E402,F401  (flying qualities, issue 14)
     CapPlot,
