@@ -426,6 +426,9 @@ def available_aircraft(path: str | Path | None = None) -> tuple[str, ...]:
 
 
 def _resolve(name_or_path: str | Path, path: str | Path | None):
+    if not isinstance(name_or_path, (str, os.PathLike)):
+        raise InputError(f"name_or_path: expected an aircraft name or a file path, got "
+                         f"{type(name_or_path).__name__}")
     given = Path(name_or_path)
     if given.suffix == ".toml" or given.parent != Path("."):
         if not given.is_file():

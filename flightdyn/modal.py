@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._checks import items_of, number, positive
 from .errors import InputError
 from .statespace import StateSpace, as_state_space
 
@@ -186,7 +187,13 @@ def mode_from_eigenvalue(eigenvalue: complex, vector=None, name: str = "",
     neutral_tol : float
         |Re(lambda)| at or below this [1/s] is taken as exactly 0 (neutral).
     """
-    lam = complex(eigenvalue)
+    try:
+        lam = complex(eigenvalue)
+    except (TypeError, ValueError):
+        raise InputError(f"eigenvalue: expected a complex number, got {eigenvalue!r}") from None
+    if not (math.isfinite(lam.real) and math.isfinite(lam.imag)):
+        raise InputError(f"eigenvalue: expected a finite number, got {eigenvalue!r}")
+    neutral_tol = number(neutral_tol, "neutral_tol")
     if lam.imag < 0:
         lam = lam.conjugate()
         vector = None if vector is None else np.conj(vector)
@@ -250,9 +257,7 @@ def mode_roots(modes) -> tuple[np.ndarray, tuple[str, ...]]:
         ``names[k]`` is the name of the mode ``roots[k]`` belongs to.
     """
     roots, names = [], []
-    for m in modes:
-        if not isinstance(m, Mode):
-            raise InputError(f"modes: expected Mode values, got {type(m).__name__}")
+    for m in items_of(modes, Mode, "modes", "Mode values"):
         for r in m.roots:
             roots.append(complex(r))
             names.append(m.name)
@@ -261,12 +266,12 @@ def mode_roots(modes) -> tuple[np.ndarray, tuple[str, ...]]:
 
 def unstable_modes(modes) -> tuple[Mode, ...]:
     """The modes with Re(lambda) > 0 (by :func:`classify_roots` for :func:`modes`)."""
-    return tuple(m for m in modes if m.unstable)
+    return tuple(m for m in items_of(modes, Mode, "modes", "Mode values") if m.unstable)
 
 
 def neutral_modes(modes) -> tuple[Mode, ...]:
     """The modes with Re(lambda) = 0 (within :data:`NEUTRAL_TOL` for :func:`modes`)."""
-    return tuple(m for m in modes if m.neutral)
+    return tuple(m for m in items_of(modes, Mode, "modes", "Mode values") if m.neutral)
 
 
 def _split_roots(A: np.ndarray):
@@ -470,10 +475,8 @@ def damping_ratio_and_frequency(m: float, c: float, k: float) -> tuple[float, fl
     wn : float
         sqrt(k/m) [rad/s] (Eq. 5.7).
     """
-    for name, value in (("m", m), ("k", k)):
-        if not np.isfinite(value) or value <= 0:
-            raise InputError(f"{name}: must be a positive number, got {value!r}")
-    if not np.isfinite(c) or c < 0:
+    m, k, c = positive(m, "m"), positive(k, "k"), number(c, "c")
+    if c < 0:
         raise InputError(f"c: must be a non-negative number, got {c!r}")
     zeta = math.sqrt(c**2 / (4.0 * m * k))  # Eq. (5.6)
     wn = math.sqrt(k / m)  # Eq. (5.7)
@@ -487,10 +490,7 @@ def second_order_roots(zeta: float, wn: float) -> tuple[complex, complex]:
     (lambda_1 the faster); for zeta = 1 the double root -wn (5.17); for zeta < 1
     the pair of Eq. (5.21), Im(lambda_1) >= 0.
     """
-    if not np.isfinite(wn) or wn <= 0:
-        raise InputError(f"wn: must be a positive number, got {wn!r}")
-    if not np.isfinite(zeta):
-        raise InputError(f"zeta: must be a finite number, got {zeta!r}")
+    wn, zeta = positive(wn, "wn"), number(zeta, "zeta")
     if zeta > 1.0:
         s = math.sqrt(zeta**2 - 1.0)
         return complex(-wn * (zeta + s)), complex(-wn * (zeta - s))  # Eq. (5.12)
@@ -501,14 +501,16 @@ def second_order_roots(zeta: float, wn: float) -> tuple[complex, complex]:
 
 
 def period(zeta: float, wn: float) -> float:
-    """Damped period 2 pi / (wn sqrt(1 - zeta^2)) [s] (Eq. 5.25), zeta < 1."""
+    """Damped period 2 pi / (wn sqrt(1 - zeta^2)) [s] (Eq. 5.25), |zeta| < 1, wn > 0 [rad/s]."""
+    zeta, wn = number(zeta, "zeta"), positive(wn, "wn")
     if not 0 <= abs(zeta) < 1:
         raise InputError(f"zeta: the period needs |zeta| < 1, got {zeta!r}")
     return 2.0 * math.pi / (wn * math.sqrt(1.0 - zeta**2))  # Eq. (5.25)
 
 
 def time_to_damp(zeta: float, wn: float, n: float = 2.0) -> float:
-    """Time to damp to 1/n of the amplitude, ln n / (zeta wn) [s] (Eq. 5.26)."""
+    """Time to damp to 1/n of the amplitude, ln n / (zeta wn) [s] (Eq. 5.26), wn > 0."""
+    zeta, wn, n = number(zeta, "zeta"), positive(wn, "wn"), number(n, "n")
     if zeta <= 0:
         raise InputError(f"zeta: time to damp needs zeta > 0, got {zeta!r}")
     if n <= 1:
@@ -518,6 +520,7 @@ def time_to_damp(zeta: float, wn: float, n: float = 2.0) -> float:
 
 def cycles_to_damp(zeta: float, n: float = 2.0) -> float:
     """Cycles to damp to 1/n, ln n / (2 pi) sqrt(1 - zeta^2) / zeta [-] (Eq. 5.27)."""
+    zeta, n = number(zeta, "zeta"), number(n, "n")
     if not 0 < zeta < 1:
         raise InputError(f"zeta: cycles to damp needs 0 < zeta < 1, got {zeta!r}")
     if n <= 1:
@@ -527,6 +530,7 @@ def cycles_to_damp(zeta: float, n: float = 2.0) -> float:
 
 def damping_case(zeta: float) -> str:
     """'overdamped', 'critically damped', 'underdamped', 'undamped' or 'unstable'."""
+    zeta = number(zeta, "zeta")
     if zeta < 0:
         return "unstable"
     if zeta == 0:

@@ -11,6 +11,9 @@ import math
 
 import numpy as np
 
+from ._checks import array, items_of
+from .errors import InputError
+
 __all__ = [
     "format_matrix",
     "format_polynomial",
@@ -29,6 +32,19 @@ __all__ = [
 _NA = "-"
 
 
+def _modes(modes) -> tuple:
+    from .modal import Mode
+
+    return items_of(modes, Mode, "modes", "Mode values (fd.modes(...))")
+
+
+def _decimals(decimals) -> int:
+    if isinstance(decimals, bool) or not isinstance(decimals, (int, np.integer)) or not (
+            0 <= decimals <= 12):
+        raise InputError(f"decimals: expected an integer from 0 to 12, got {decimals!r}")
+    return int(decimals)
+
+
 def _clean(x: float) -> float:
     return 0.0 if x == 0 else x  # no "-0.0000"
 
@@ -42,7 +58,12 @@ def _fmt(x, spec: str) -> str:
 
 def format_matrix(A, decimals: int = 4, labels=None) -> str:
     """A matrix as fixed-decimal text, optionally with row labels."""
-    A = np.atleast_2d(np.asarray(A, dtype=float))
+    A = np.atleast_2d(array(A, "A"))
+    decimals = _decimals(decimals)
+    if A.ndim != 2:
+        raise InputError(f"A: expected a matrix, got shape {A.shape}")
+    if labels is not None and len(labels) != A.shape[0]:
+        raise InputError(f"labels: expected {A.shape[0]} labels, one per row, got {len(labels)}")
     cells = [[_fmt(v, f".{decimals}f") for v in row] for row in A]
     width = max(len(c) for row in cells for c in row)
     lw = max((len(str(s)) for s in labels), default=0) if labels else 0
@@ -55,7 +76,10 @@ def format_matrix(A, decimals: int = 4, labels=None) -> str:
 
 def format_polynomial(coeffs, decimals: int = 4, var: str = "lambda") -> str:
     """'lambda^4 + 1.1063 lambda^3 + ...' from coefficients, highest power first."""
-    coeffs = np.asarray(coeffs, dtype=float)
+    coeffs = array(coeffs, "coeffs", ndim=1)
+    decimals = _decimals(decimals)
+    if coeffs.size == 0:
+        raise InputError("coeffs: is empty; give the coefficients, highest power first")
     n = len(coeffs) - 1
     terms = []
     for k, c in enumerate(coeffs):
@@ -74,6 +98,8 @@ def format_polynomial(coeffs, decimals: int = 4, var: str = "lambda") -> str:
 
 def format_roots(roots, decimals: int = 5) -> str:
     """Roots as 'xi +/- i eta' lines (pairs once) or 'xi'."""
+    roots = array(roots, "roots", ndim=1, dtype=complex)
+    decimals = _decimals(decimals)
     lines = []
     for r in roots:
         r = complex(r)
@@ -91,7 +117,8 @@ _COLUMNS = ("mode", "eigenvalue [1/s]", "wn [rad/s]", "zeta", "T [s]",
 def mode_rows(modes, decimals: int = 4) -> list[tuple[str, ...]]:
     """One row of text cells per mode, columns as in :func:`format_mode_table`."""
     rows = []
-    for m in modes:
+    decimals = _decimals(decimals)
+    for m in _modes(modes):
         lam = m.eigenvalue
         d = decimals
         if m.oscillatory:
@@ -122,6 +149,7 @@ def format_mode_table(modes, decimals: int = 4) -> str:
 
 def mode_table_html(modes, decimals: int = 4) -> str:
     """The mode table as an HTML ``<table>``; unstable modes are marked."""
+    modes = _modes(modes)
     head = "".join(f"<th>{html.escape(h)}</th>" for h in _COLUMNS)
     body = []
     for m, row in zip(modes, mode_rows(modes, decimals)):
@@ -141,7 +169,7 @@ def modes_json(modes) -> str:
         "wn": num(m.wn), "zeta": num(m.zeta), "period": num(m.period),
         "t_half": num(m.t_half), "t_double": num(m.t_double), "n_half": num(m.n_half),
         "stable": bool(m.eigenvalue.real < 0),
-    } for m in modes]
+    } for m in _modes(modes)]
     return json.dumps(out, indent=2)
 
 
@@ -151,9 +179,13 @@ def format_comparisons(comparisons, decimals: int = 4) -> str:
     Rows left out by :func:`~flightdyn.approximation_table` (its ``notes``) are
     listed under the table, one "note:" line each.
     """
+    from .approximations import Comparison
+
     header = ("mode", "eq.", "approx", "full", "wn err %", "zeta err %", "root err %")
+    decimals = _decimals(decimals)
     rows = []
-    for c in comparisons:
+    for c in items_of(comparisons, Comparison, "comparisons",
+                      "Comparison values (fd.compare / fd.approximation_table)"):
         def desc(m):
             if m.oscillatory:
                 return f"wn={m.wn:.{decimals}f} zeta={m.zeta:.{decimals}f}"
@@ -171,8 +203,17 @@ def format_comparisons(comparisons, decimals: int = 4) -> str:
 
 def format_derivatives(derivs, names, decimals: int = 4) -> str:
     """Selected dimensional derivatives with their units, one per line."""
-    from .derivatives import DERIVATIVE_UNITS
+    from .derivatives import DERIVATIVE_UNITS, Derivatives
 
+    if not isinstance(derivs, Derivatives):
+        raise InputError(f"derivs: expected Derivatives (fd.dimensional_derivatives), got "
+                         f"{type(derivs).__name__}")
+    names = items_of(names, str, "names", "derivative names", nonempty=True)
+    for n in names:
+        if n not in DERIVATIVE_UNITS:
+            raise InputError(f"names: unknown derivative {n!r}; expected names in "
+                             "fd.DERIVATIVE_UNITS")
+    decimals = _decimals(decimals)
     d = derivs.as_dict()
     w = max(len(n) for n in names)
     return "\n".join(
@@ -188,7 +229,10 @@ class ModeTable:
     """
 
     def __init__(self, modes, title: str = "", decimals: int = 4):
-        self.modes = tuple(modes)
+        self.modes = _modes(modes)
+        if not isinstance(title, str):
+            raise InputError(f"title: expected a string, got {title!r}")
+        decimals = _decimals(decimals)
         self.title = title
         self.decimals = decimals
 
@@ -223,10 +267,17 @@ def format_condition_table(conditions, names=None, decimals: int = 4) -> str:
         (h [ft], M, u0 [ft/s], rho [slug/ft^3], Q [lbf/ft^2], C_L trim, C_L table)
         always come first.
     """
-    from .aircraft import COEFFICIENTS
+    from .aircraft import COEFFICIENTS, FlightCondition
 
-    conditions = list(conditions)
-    names = list(COEFFICIENTS if names is None else names)
+    conditions = list(items_of(conditions, FlightCondition, "conditions",
+                               "FlightCondition values", nonempty=True))
+    names = list(COEFFICIENTS if names is None else items_of(names, str, "names",
+                                                             "coefficient names"))
+    for n in names:
+        if n not in COEFFICIENTS:
+            raise InputError(f"names: unknown coefficient {n!r}; expected names in "
+                             "fd.COEFFICIENTS")
+    decimals = _decimals(decimals)
     rows = [
         ("h [ft]", *(f"{fc.altitude:,.0f}" for fc in conditions)),
         ("M", *(f"{fc.mach:.3f}" for fc in conditions)),
@@ -254,8 +305,15 @@ def format_condition_modes(conditions, plant_modes) -> str:
     plant_modes : callable
         FlightCondition -> tuple of Mode, e.g. ``lambda fc: fd.modes(fd.lateral(fc))``.
     """
+    from .aircraft import FlightCondition
+
     header = ("cond.", "mode", "eigenvalue [1/s]", "wn [rad/s]", "zeta", "T [s]",
               "t_half [s]", "t_double [s]")
+    conditions = items_of(conditions, FlightCondition, "conditions", "FlightCondition values",
+                          nonempty=True)
+    if not callable(plant_modes):
+        raise InputError(f"plant_modes: expected a function FlightCondition -> modes, got "
+                         f"{type(plant_modes).__name__}")
     rows = []
     for fc in conditions:
         for r in mode_rows(plant_modes(fc)):

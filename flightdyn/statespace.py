@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import readonly
+from ._checks import number, positive, readonly
 from .derivatives import as_derivatives
 from .errors import InputError
 
@@ -79,13 +79,21 @@ class StateSpace:
     scale: np.ndarray | None = None
 
     def __post_init__(self):
-        A = readonly(self.A, dtype=float)
+        try:
+            A = readonly(self.A, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"A: expected a square matrix of numbers, got "
+                             f"{type(self.A).__name__}") from None
         if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
             raise InputError(f"A: expected a non-empty square matrix, got shape {A.shape}")
         if not np.all(np.isfinite(A)):
             raise InputError("A: contains a non-finite entry")
         n = A.shape[0]
-        B = readonly(np.zeros((n, 0)) if self.B is None else self.B, dtype=float)
+        try:
+            B = readonly(np.zeros((n, 0)) if self.B is None else self.B, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"B: expected a matrix of numbers, got "
+                             f"{type(self.B).__name__}") from None
         if B.ndim == 1:
             B = readonly(B.reshape(n, -1), dtype=float)
         if B.shape[0] != n:
@@ -146,7 +154,7 @@ class StateSpace:
 
     def input_index(self, name: str) -> int:
         """Index of an input by name ('delta_e', 'delta_T', 'delta_r', 'delta_a')."""
-        if name not in self.inputs:
+        if not isinstance(name, str) or name not in self.inputs:
             raise InputError(f"input: {name!r} is not one of {self.inputs}")
         return self.inputs.index(name)
 
@@ -208,6 +216,8 @@ def state_conversion(states, name, u0: float | None = None) -> tuple[int, float]
     InputError
         An unknown name, or an alias that needs ``u0`` when it is not known.
     """
+    if isinstance(states, str) or not hasattr(states, "__iter__"):
+        raise InputError(f"states: expected a sequence of state names, got {states!r}")
     states = tuple(states)
     if not isinstance(name, str):
         raise InputError(f"state: expected a state name, got {name!r}")
@@ -397,9 +407,7 @@ def spring_mass_damper(zeta: float, wn: float, m: float = 1.0) -> StateSpace:
     m : float
         Mass (sets B = (0, 1/m)).
     """
-    if not np.isfinite(zeta) or not np.isfinite(wn) or wn <= 0 or m <= 0:
-        raise InputError(f"spring_mass_damper: need finite zeta and wn > 0, m > 0; got "
-                         f"zeta={zeta!r}, wn={wn!r}, m={m!r}")
+    zeta, wn, m = number(zeta, "zeta"), positive(wn, "wn"), positive(m, "m")
     A = [[0.0, 1.0], [-wn**2, -2.0 * zeta * wn]]  # Eq. (5.29)
     B = [[0.0], [1.0 / m]]  # Eq. (5.29)
     return StateSpace(A, B, ("x", "xdot"), ("", "1/s"), ("F",), ("",), "generic")

@@ -233,3 +233,95 @@ def test_neutral_root_at_zero_static_margin_is_exactly_neutral(fc2):
     assert len(neutral) == 1 and neutral[0].name == "phugoid"
     assert neutral[0].t_half is None and neutral[0].t_double is None
     assert "e+" not in fd.format_mode_table(ms)
+
+
+# --- bad arguments: one InputError naming the argument (issue 10 item 5) ----------------------
+
+@pytest.mark.parametrize("call, arg", [
+    (lambda: fd.period(0.5, 0), "wn"),
+    (lambda: fd.time_to_damp(0.5, 0), "wn"),
+    (lambda: fd.time_to_damp("a", 1.0), "zeta"),
+    (lambda: fd.damping_case("x"), "zeta"),
+    (lambda: fd.damping_case(None), "zeta"),
+    (lambda: fd.cycles_to_damp([0.5]), "zeta"),
+    (lambda: fd.cycles_to_damp(0.5, "two"), "n"),
+    (lambda: fd.period("x", 1.0), "zeta"),
+    (lambda: fd.second_order_roots(0.5, "fast"), "wn"),
+    (lambda: fd.damping_ratio_and_frequency("m", 1.0, 1.0), "m"),
+    (lambda: fd.damping_ratio_and_frequency(1.0, None, 1.0), "c"),
+    (lambda: fd.mode_from_eigenvalue("x"), "eigenvalue"),
+    (lambda: fd.mode_from_eigenvalue(float("nan")), "eigenvalue"),
+    (lambda: fd.mode_roots([1.0]), "modes"),
+    (lambda: fd.unstable_modes(3), "modes"),
+    (lambda: fd.modes("A"), "system"),
+    (lambda: fd.modes([[1.0, 2.0]]), "system"),
+    (lambda: fd.characteristic_polynomial(None), "system"),
+    (lambda: fd.find_mode(np.eye(2), 3), "mode"),
+    (lambda: fd.classify_roots(["a"]), "eigenvalues"),
+])
+def test_bad_arguments_name_the_argument(call, arg):
+    with pytest.raises(fd.InputError, match=f"^{arg}"):
+        call()
+
+
+# --- one classifier, scale-free (issue 10 items 6, 7) -----------------------------------------
+
+@pytest.mark.parametrize("number", ["2", "5", "7", "9", "10"])
+@pytest.mark.parametrize("change", [{}, {"static_margin": -0.0145}, {"static_margin": 0.0158},
+                                    {"Cn_beta": -0.2679}])
+def test_dimensional_and_scaled_plants_classify_alike(b747, number, change):
+    # the old tolerance 1e-7 max|A| depended on the plant's units (u0 + Z_q ~ 279 in the
+    # dimensional plant, ~1 in the scaled one); near a coalescence the two disagreed
+    fc = b747.condition(number)
+    if "static_margin" in change:
+        fc = fc.with_static_margin(change["static_margin"])
+    elif change:
+        fc = fc.replace(**change)
+    for build in (fd.longitudinal, fd.lateral):
+        dim, sc = fd.modes(build(fc)), fd.modes(build(fc).scaled())
+        assert [m.name for m in dim] == [m.name for m in sc]
+        assert [m.oscillatory for m in dim] == [m.oscillatory for m in sc]
+        assert [m.eigenvalue.real > 0 for m in dim] == [m.eigenvalue.real > 0 for m in sc]
+
+
+def test_near_coalescence_both_plants_see_the_pair(fc2):
+    # 1e-10 above the short-period critical damping (Fig. 5.7, SM ~ 0.0158) the pair has
+    # |Im| ~ 1.7e-5 1/s: the old tolerance 1e-7 max|A| (2.8e-5 for the dimensional plant,
+    # ~1e-7 for the scaled one) called it real in one plant and a pair in the other
+    (sp,) = [c for c in fd.critical_values(fc2, "static_margin", (0.22, -0.05))
+             if c.mode == "short period"]
+    fc = fc2.with_static_margin(sp.value + 1e-10)
+    lam = np.linalg.eigvals(fd.longitudinal(fc).scaled().A)
+    assert 1e-6 < np.sort(np.abs(lam.imag))[0] < 2.8e-5  # the independent premise
+    dim, sc = fd.modes(fd.longitudinal(fc)), fd.modes(fd.longitudinal(fc).scaled())
+    assert [m.oscillatory for m in dim] == [m.oscillatory for m in sc] == [True, True]
+
+
+def test_classifier_is_relative_to_the_spectral_radius():
+    lam = np.array([1e-3 + 2e-11j, 1e-3 - 2e-11j, -1.0, 5e-10])
+    pair, sign = fd.classify_roots(lam)
+    # |Im| = 2e-11 <= 1e-7 * rho (rho = 1): real; Re = 5e-10 <= 1e-9 rho: neutral
+    assert not pair.any() and list(sign) == [1, 1, -1, 0]
+    pair, sign = fd.classify_roots(lam * 1e-6)  # the same plant in other time units
+    assert not pair.any() and list(sign) == [1, 1, -1, 0]
+    pair, _ = fd.classify_roots(np.array([1j, -1j, -2.0]))
+    assert list(pair) == [True, True, False]
+    # a (2, n) stack, one spectral radius per row
+    pair, sign = fd.classify_roots(np.array([[1e-8j, -1e-8j], [1.0 + 1e-8j, 1.0 - 1e-8j]]))
+    assert pair.tolist() == [[True, True], [False, False]]
+
+
+def test_mode_roots_unstable_and_neutral_helpers(b747):
+    fc7 = b747.condition(7)
+    ms = fd.modes(fd.longitudinal(fc7))
+    roots, names = fd.mode_roots(ms)
+    np.testing.assert_allclose(np.sort_complex(roots),
+                               np.sort_complex(np.linalg.eigvals(fd.longitudinal(fc7).A)),
+                               rtol=1e-10)
+    assert len(names) == 4 and set(names) == {m.name for m in ms}
+    # condition 7: one real phugoid root is unstable (Re > 0)
+    assert [m.name for m in fd.unstable_modes(ms)] == ["phugoid"]
+    assert fd.neutral_modes(ms) == ()
+    neutral = fd.modes(fd.longitudinal(b747.condition(2).with_static_margin(0.0)))
+    assert [m.name for m in fd.neutral_modes(neutral)] == ["phugoid"]
+    assert all(m.neutral and not m.stable and not m.unstable for m in fd.neutral_modes(neutral))

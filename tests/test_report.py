@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 
 import flightdyn as fd
 
@@ -43,3 +44,22 @@ def test_modes_json_round_trips(fc2):
     data = json.loads(fd.modes_json(fd.modes(fd.lateral(fc2))))
     assert data[0]["name"] == "dutch roll" and data[0]["stable"] is True
     assert data[1]["period"] is None
+
+
+@pytest.mark.parametrize("call, arg", [
+    (lambda: fd.format_matrix("x"), "A"),
+    (lambda: fd.format_matrix([[1.0]], decimals="4"), "decimals"),
+    (lambda: fd.format_polynomial(None), "coeffs"),
+    (lambda: fd.format_roots("x"), "roots"),
+    (lambda: fd.format_mode_table([1, 2]), "modes"),
+    (lambda: fd.mode_table_html(3), "modes"),
+    (lambda: fd.modes_json(["phugoid"]), "modes"),
+    (lambda: fd.format_comparisons([1]), "comparisons"),
+    (lambda: fd.format_derivatives(None, ["X_u"]), "derivs"),
+    (lambda: fd.format_condition_table([3]), "conditions"),
+    (lambda: fd.format_condition_modes([], lambda fc: ()), "conditions"),
+    (lambda: fd.ModeTable("modes"), "modes"),
+])
+def test_bad_arguments_name_the_argument(call, arg):
+    with pytest.raises(fd.InputError, match=f"^{arg}"):
+        call()

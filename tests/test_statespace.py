@@ -174,3 +174,33 @@ def test_climb_angle_enters_the_plant_eq_5_41_5_82(fc2):
     Aa = fd.longitudinal(fc, exact=False).A
     assert Aa[1, 3] == pytest.approx(-g * math.sin(th))
     assert Aa[2, 3] == pytest.approx(-d.M_wdot * g * math.sin(th))
+
+
+@pytest.mark.parametrize("call, arg", [
+    (lambda: fd.spring_mass_damper("a", 1), "zeta"),
+    (lambda: fd.spring_mass_damper(0.5, 0), "wn"),
+    (lambda: fd.spring_mass_damper(0.5, 1.0, m=None), "m"),
+    (lambda: fd.StateSpace("A", None, ("x",), ("",)), "A"),
+    (lambda: fd.StateSpace([[1.0]], "B", ("x",), ("",)), "B"),
+    (lambda: fd.as_state_space("A"), "system"),
+    (lambda: fd.as_state_space([[1.0, float("inf")], [0.0, 1.0]]), "system"),
+    (lambda: fd.state_conversion(3, "q"), "states"),
+    (lambda: fd.longitudinal("fc"), "fc"),
+    (lambda: fd.lateral_implicit(None), "fc"),
+])
+def test_bad_arguments_name_the_argument(call, arg):
+    # issue 10 item 5: InputError naming the argument, never a TypeError/ValueError
+    with pytest.raises(fd.InputError, match=f"^{arg}"):
+        call()
+
+
+def test_state_conversion_is_the_one_alias_table(fc2):
+    lon, lat = fd.longitudinal(fc2), fd.lateral(fc2)
+    u0 = fc2.u0
+    assert fd.state_conversion(lon.states, "alpha", u0) == (1, pytest.approx(1 / u0))
+    assert fd.state_conversion(lon.scaled().states, "w", u0) == (1, pytest.approx(u0))
+    assert fd.state_conversion(lat.states, "beta", u0) == (0, pytest.approx(1 / u0))
+    assert fd.state_conversion(lon.states, "q", u0) == (2, 1.0)
+    assert fd.STATE_ALIASES == {"alpha": "w", "beta": "v", "u/u0": "u"}
+    with pytest.raises(fd.InputError, match="no trim speed"):
+        fd.state_conversion(lon.states, "alpha")
