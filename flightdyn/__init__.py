@@ -73,22 +73,22 @@ from .modal import (
     NEUTRAL_TOL,
     PAIR_RTOL,
     Mode,
-    classify_roots,
-    find_mode,
-    mode_roots,
-    mode_vector,
-    neutral_modes,
-    unstable_modes,
     characteristic_polynomial,
+    classify_roots,
     cycles_to_damp,
     damping_case,
     damping_ratio_and_frequency,
     eigen,
+    find_mode,
     mode_from_eigenvalue,
+    mode_roots,
+    mode_vector,
     modes,
+    neutral_modes,
     period,
     second_order_roots,
     time_to_damp,
+    unstable_modes,
 )
 from .phasors import Phasor, lag_deg, phasor
 from .report import (
@@ -123,12 +123,12 @@ from .statespace import (
     STATE_ALIASES,
     StateSpace,
     as_state_space,
-    state_conversion,
     lateral,
     lateral_implicit,
     longitudinal,
     longitudinal_implicit,
     spring_mass_damper,
+    state_conversion,
 )
 
 __version__ = "0.1.0"
