@@ -411,13 +411,27 @@ class DesignMapPlot(_Plot):
 
     @property
     def animated(self) -> list:
-        return [self.image, self.nominal]
+        return [self.nominal]
 
-    def update(self, level_map: LevelMap, point=None) -> None:
-        """New levels (same grid) and/or a new point (x, y)."""
-        self.image.set_data(level_map.levels)
-        x, y = level_map.nominal if point is None else point
-        self.nominal.set_data([x], [y])
+    def update(self, level_map: LevelMap | None = None, point=None) -> None:
+        """Move the point to (x, y) (blittable) and/or show new levels on the same grid
+        (``level_map``: then ``stale_static`` is set, a full redraw is needed)."""
+        if level_map is not None:
+            self.image.set_array(np.asarray(level_map.levels).ravel())
+            x0, y0 = level_map.nominal
+            for ln in self.lines:  # the loci run through the nominal point
+                if np.ptp(ln.get_ydata()) == 0:
+                    ln.set_ydata([y0, y0])
+                else:
+                    ln.set_xdata([x0, x0])
+            for m in self.marks:  # boundaries belong to the old map
+                m.set_visible(False)
+            self.ax.set_title(_map_title(level_map), fontsize="medium")
+            self.stale_static = True
+        if point is None and level_map is not None:
+            point = level_map.nominal
+        if point is not None:
+            self.nominal.set_data([point[0]], [point[1]])
 
 
 _CMAP = ListedColormap([LEVEL_COLORS[k] for k in (1, 2, 3, BEYOND_LEVEL_3)])
@@ -427,6 +441,11 @@ _NORM = BoundaryNorm([0.5, 1.5, 2.5, 3.5, 4.5], _CMAP.N)
 def _label(name: str) -> str:
     base, _, sub = name.partition("_")
     return f"$C_{{{base[1:]}_{{\\{sub}}}}}$" if sub in ("beta", "alpha") else name
+
+
+def _map_title(level_map) -> str:
+    return (f"worst {level_map.axis} level, Class {level_map.aircraft_class}, "
+            f"Category {level_map.category}")
 
 
 def plot_design_map(level_map: LevelMap, ax=None, loci=None, boundaries=(),
@@ -470,8 +489,7 @@ def plot_design_map(level_map: LevelMap, ax=None, loci=None, boundaries=(),
     ax.set_ylim(v2.min(), v2.max())
     ax.set_xlabel(_label(p1))
     ax.set_ylabel(_label(p2))
-    ax.set_title(f"worst {level_map.axis} level, Class {level_map.aircraft_class}, "
-                 f"Category {level_map.category}", fontsize="medium")
+    ax.set_title(_map_title(level_map), fontsize="medium")
     handles = [Patch(facecolor=LEVEL_COLORS[k], alpha=alpha,
                      label="beyond Level 3" if k == BEYOND_LEVEL_3 else f"Level {k}")
                for k in (1, 2, 3, BEYOND_LEVEL_3)]
