@@ -137,7 +137,7 @@ __version__ = "0.1.0"
 def __getattr__(name):
     # fd.plotting / fd.widgets import matplotlib and ipywidgets only when first used,
     # so the command line and the compute API stay light
-    if name in ("plotting", "widgets"):
+    if name in ("plotting", "widgets", "control_explorer"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)
@@ -183,7 +183,7 @@ __all__ = [
     "gain_for_level", "short_period_plant",
     "WASHOUT",
     # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
-    "plotting", "widgets",
+    "plotting", "widgets", "control_explorer",
     # text output
     "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
     "mode_table_html", "modes_json", "ModeTable",

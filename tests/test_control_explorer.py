@@ -1,0 +1,133 @@
+"""flightdyn.control_explorer: compute() of the input and yaw-damper explorers against
+independent computations (expm/lsim-free: a step-by-step matrix-exponential loop, numpy
+eigenvalues), then the wiring on the Agg/Image backend (same artists, new data)."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+import flightdyn as fd
+from flightdyn import control_explorer as ce
+from flightdyn.errors import InputError
+
+
+def _zoh_loop(A, B, t, u):
+    """x_{k+1} = e^{A dt} x_k + int_0^dt e^{A s} ds B u_k, step by step (uniform grid)."""
+    dt = t[1] - t[0]
+    n, m = B.shape
+    M = np.zeros((n + m, n + m))
+    M[:n, :n], M[:n, n:] = A, B
+    E = scipy.linalg.expm(M * dt)
+    Phi, Gam = E[:n, :n], E[:n, n:]
+    x = np.zeros((t.size, n))
+    for k in range(t.size - 1):
+        x[k + 1] = Phi @ x[k] + Gam @ u[k]
+    return x
+
+
+@pytest.mark.parametrize("inp,shape", [("delta_e", "doublet"), ("delta_a", "pulse"),
+                                       ("delta_r", "step")])
+def test_input_compute_against_a_zoh_loop(fc2, inp, shape):
+    p = ce.InputParams(fc2, inp, shape, amplitude=-1.5, duration=2.5)
+    s = ce.InputExplorer.compute(p)
+    plant = (fd.longitudinal(fc2) if inp == "delta_e" else fd.lateral(fc2)).scaled()
+    assert s.plant.states == plant.states
+    amp = math.radians(-1.5)
+    t = s.t_long
+    on = (t >= 1.0 - 1e-9) & (t < 3.5 - 1e-9)
+    second = (t >= 3.5 - 1e-9) & (t < 6.0 - 1e-9)
+    u_ref = {"step": np.where(t >= 1.0 - 1e-9, amp, 0.0), "pulse": np.where(on, amp, 0.0),
+             "doublet": np.where(on, amp, 0.0) - np.where(second, amp, 0.0)}[shape]
+    np.testing.assert_allclose(s.u_long, u_ref, atol=1e-15)
+    U = np.zeros((t.size, 2))
+    U[:, plant.inputs.index(inp)] = u_ref
+    ref = _zoh_loop(plant.A, plant.B, t, U)
+    scale = np.max(np.abs(ref), axis=0)
+    np.testing.assert_allclose(s.x_long / scale, ref / scale, atol=1e-9)
+    for k in range(4):  # the printed peaks are the extremes of the response
+        assert abs(s.peaks[k]) == pytest.approx(np.max(np.abs(ref[:, k])), rel=1e-9)
+    assert f"{abs(s.peaks[0]):.5f}" in s.summary
+
+
+def test_input_compute_zero_throttle_column_says_so(fc2):
+    s = ce.InputExplorer.compute(ce.InputParams(fc2, "delta_T", "step", 10.0, 1.0))
+    assert s.zero_input and "zero" in s.summary
+    assert np.all(s.x_long == 0.0)
+
+
+def test_input_step_summary_prints_the_dc_gain(fc2):
+    """Step of delta_r at condition 2: steady states = G(0) x amplitude, G(0) = c(-A)^-1 b
+    (the lateral plant is stable there)."""
+    s = ce.InputExplorer.compute(ce.InputParams(fc2, "delta_r", "step", 2.0, 1.0))
+    plant = fd.lateral(fc2).scaled()
+    ss = np.linalg.solve(-plant.A, plant.B[:, 0]) * math.radians(2.0)
+    line = [x for x in s.summary.splitlines() if x.startswith("steady state")][0]
+    for name, v in zip(plant.states, ss):
+        assert f"{name} {round(v, 5) + 0.0:+.5f}" in line
+
+
+def test_input_compute_bad_names(fc2):
+    with pytest.raises(InputError, match="input"):
+        ce.InputExplorer.compute(ce.InputParams(fc2, "flaps"))
+    with pytest.raises(InputError, match="shape"):
+        ce.InputExplorer.compute(ce.InputParams(fc2, "delta_e", "ramp"))
+    with pytest.raises(InputError, match="amplitude"):
+        ce.input_explorer(amplitude=20, backend="image")
+
+
+def test_yaw_damper_compute_against_numpy(b747):
+    fc = b747.condition(9)
+    s = ce.YawDamperExplorer.compute(ce.YawDamperParams(fc, -0.8, 3.0))
+    lat = fd.lateral(fc).scaled()
+    # closed loop x' = (A - K b c) x + K b x_w, x_w' = (r - x_w)/tau, built here by hand
+    b = lat.B[:, 0]
+    A = np.zeros((5, 5))
+    A[:4, :4] = lat.A + 0.8 * np.outer(b, np.eye(4)[3])
+    A[:4, 4] = -0.8 * b
+    A[4, 3], A[4, 4] = 1 / 3.0, -1 / 3.0
+    lam = np.linalg.eigvals(A)
+    np.testing.assert_allclose(np.sort_complex(s.roots), np.sort_complex(lam), atol=1e-10)
+    # the doublet response (beta, r) with the damper, by the ZOH loop on the hand-built loop
+    t = s.t
+    u = np.zeros((t.size, 2))
+    a = math.radians(2.0)
+    u[(t >= 1 - 1e-9) & (t < 3 - 1e-9), 0] = a
+    u[(t >= 3 - 1e-9) & (t < 5 - 1e-9), 0] = -a
+    Bc = np.vstack([lat.B, np.zeros((1, 2))])
+    ref = _zoh_loop(A, Bc, t, u)[:, [0, 3]]
+    np.testing.assert_allclose(s.closed_loop, ref, atol=1e-10 * np.max(np.abs(ref)))
+    open_ref = _zoh_loop(lat.A, lat.B, t, u)[:, [0, 3]]
+    np.testing.assert_allclose(s.open_loop, open_ref, atol=1e-10 * np.max(np.abs(open_ref)))
+    assert s.levels["dutch roll"]["mode"] == 1 and "Level 1" in s.summary
+
+
+def test_yaw_damper_zero_gain_is_the_bare_airplane(b747):
+    fc = b747.condition(9)
+    s = ce.YawDamperExplorer.compute(ce.YawDamperParams(fc, 0.0, 0.0))
+    np.testing.assert_allclose(np.sort_complex(s.roots),
+                               np.sort_complex(np.linalg.eigvals(fd.lateral(fc).A)), atol=1e-12)
+    np.testing.assert_allclose(s.closed_loop, s.open_loop, atol=1e-15)
+    assert s.levels["dutch roll"]["mode"] == fd.flying_qualities(fc).levels["dutch roll"]
+
+
+def test_explorers_wiring_same_artists_new_data(fc2):
+    e = ce.input_explorer(backend="image")
+    fig = e.figure
+    e.controls["input"].value = "delta_a"
+    e.controls["shape"].value = "pulse"
+    e.controls["amplitude"].value = 2.0
+    assert e.figure is fig and e.last_error is None
+    s = ce.InputExplorer.compute(ce.InputParams(fc2, "delta_a", "pulse", 2.0, 2.0))
+    plot, _ = e._sets["lateral"]
+    np.testing.assert_allclose(plot.short.lines["p"].get_ydata(), s.x_short[:, 1])
+    assert "pulse of δa" in e.summary()
+    e.close()
+    y = ce.yaw_damper_explorer(backend="image")
+    y.controls["gain"].value = -1.2
+    st = ce.YawDamperExplorer.compute(ce.YawDamperParams(y.params().fc, -1.2, 3.0))
+    np.testing.assert_allclose(y.closed_plot.lines["r"].get_ydata(), st.closed_loop[:, 1])
+    y.controls["washout"].value = 0.0
+    assert "no washout" in y.summary() and y.last_error is None
+    y.close()
