@@ -1,6 +1,9 @@
 import json
+import math
 import subprocess
 import sys
+
+import pytest
 
 
 def run(*args):
@@ -8,15 +11,52 @@ def run(*args):
                           capture_output=True, text=True, timeout=60)
 
 
+def cells(line):
+    """The numbers of one table row ('-' for what does not apply)."""
+    out = []
+    for tok in line.replace("+/-", " ").split():
+        try:
+            out.append(float(tok.rstrip("i")))
+        except ValueError:
+            if tok == "-":
+                out.append(None)
+    return out
+
+
 def test_lateral_mode_table_eq_5_93_to_5_99():
+    # the notes' values (Eqs. 5.93-5.99) within their printed rounding; the notes'
+    # roots come from the plant matrix (5.91) printed to 4 figures, so the root parts
+    # get 2e-5 (the Dutch roll real part is -0.08067 from the unrounded tables)
     r = run("modes", "b747", "--condition", "2", "--axis", "lateral")
     assert r.returncode == 0, r.stderr
-    lines = r.stdout.splitlines()
-    dr = next(line for line in lines if line.startswith("dutch roll"))
-    assert "-0.08067 +/- 0.7433i" in dr and "0.1079" in dr and "8.453" in dr
-    assert "-1.23082" in next(line for line in lines if line.startswith("roll"))
-    spiral = next(line for line in lines if line.startswith("spiral"))
-    assert "-0.04641" in spiral and "14.935" in spiral
+    rows = {line.split("  ")[0]: cells(line) for line in r.stdout.splitlines()[3:]}
+    re_, im, wn, zeta, T, t_half, t_double, n_half = rows["dutch roll"]
+    assert re_ == pytest.approx(-0.08066, abs=2e-5) and im == pytest.approx(0.7433, abs=5e-5)
+    assert wn == pytest.approx(0.7477, abs=5e-5)  # Eq. (5.95)
+    assert zeta == pytest.approx(0.1079, abs=5e-5)  # Eq. (5.94)
+    assert T == pytest.approx(8.45, abs=5e-3)  # Eq. (5.96)
+    assert n_half == pytest.approx(1.016, abs=1.5e-3)  # Eq. (5.97), from zeta = 0.1079
+    assert t_double is None and t_half == pytest.approx(math.log(2) / 0.08066, rel=3e-4)
+    roll, spiral = rows["roll"], rows["spiral"]
+    assert roll[0] == pytest.approx(-1.2308, abs=5e-5)  # Eq. (5.93)
+    assert roll[4] == pytest.approx(0.563, abs=5e-4)  # Eq. (5.98)
+    assert spiral[0] == pytest.approx(-0.04641, abs=5e-6)  # Eq. (5.93)
+    # Eq. (5.99) prints 14.93 for ln 2 / 0.04641 = 14.935: truncated, not rounded
+    assert spiral[4] == pytest.approx(14.93, abs=6e-3)
+    assert roll[1:4] == [None, None, None] and spiral[1:4] == [None, None, None]
+
+
+def test_table_and_json_agree():
+    # a second route to the same numbers: the JSON output, to the table's decimals
+    table = run("modes", "b747", "--condition", "2", "--axis", "lateral").stdout
+    data = json.loads(run("modes", "b747", "--condition", "2", "--axis", "lateral",
+                          "--json").stdout)
+    rows = [cells(line) for line in table.splitlines()[3:]]
+    for m, row in zip(data, rows):
+        assert row[0] == pytest.approx(m["eigenvalue"][0], abs=5e-6)
+        if m["wn"] is not None:
+            assert row[1] == pytest.approx(m["eigenvalue"][1], abs=5e-5)
+            assert row[2] == pytest.approx(m["wn"], abs=5e-5)
 
 
 def test_json_output():

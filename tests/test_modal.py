@@ -215,14 +215,67 @@ def test_property_conjugate_pairs_are_never_split(entries):
         assert m.eigenvalue.imag >= 0
 
 
-@settings(max_examples=100, deadline=None)
-@given(sm=st.floats(-0.05, 0.30), cnb=st.floats(-0.07, 0.69), clb=st.floats(-0.561, -0.041))
-def test_property_747_modes_always_named_and_complete(fc2, sm, cnb, clb):
-    fc = fc2.with_static_margin(sm).replace(Cn_beta=cnb, Cl_beta=clb)
-    for plant in (fd.longitudinal(fc), fd.lateral(fc)):
+PERTURBED = tuple(c for c in fd.COEFFICIENTS if c != "CL")  # C_L is the trim value
+LON_NAMES = {"short period", "phugoid", "third oscillatory"}
+LAT_NAMES = {"dutch roll", "roll", "spiral", "roll-spiral"}
+
+
+def _expected_cover(lam, axis):
+    """The naming rule of fd.modes, restated from the eigenvalues alone: name -> number
+    of roots (a pair counts 2)."""
+    pair = np.abs(lam.imag) > 1e-7 * np.max(np.abs(lam))
+    n_pairs = int(pair.sum()) // 2
+    if axis == "longitudinal":
+        order = np.argsort(np.abs(lam))
+        slow, fast = set(order[:2]), set(order[2:])
+        straddle = [k for k in slow if pair[k] and any(pair[j] and abs(lam[j] - np.conj(
+            lam[k])) < 1e-9 * abs(lam[k]) for j in fast)]
+        if straddle:
+            return {"third oscillatory": 2, "phugoid": 1, "short period": 1}
+        return {"phugoid": 2, "short period": 2}
+    if n_pairs == 2:
+        return {"dutch roll": 2, "roll-spiral": 2}
+    if n_pairs == 1:
+        return {"dutch roll": 2, "roll": 1, "spiral": 1}
+    return {"spiral": 1, "roll": 1, "dutch roll": 2}
+
+
+@settings(max_examples=60, deadline=None)
+@given(number=st.sampled_from(["2", "5", "7", "9", "10"]),
+       factors=st.lists(st.floats(0.7, 1.3), min_size=len(PERTURBED), max_size=len(PERTURBED)))
+def test_property_perturbed_747_modes_follow_the_naming_rule(b747, number, factors):
+    # issue 10: any coefficient within +-30 % of any condition's table value
+    fc = b747.condition(number)
+    fc = fc.replace(**{c: f * fc[c] for c, f in zip(PERTURBED, factors)})
+    for build, axis, allowed in ((fd.longitudinal, "longitudinal", LON_NAMES),
+                                 (fd.lateral, "lateral", LAT_NAMES)):
+        plant = build(fc)
         ms = fd.modes(plant)
-        assert sum(len(m.roots) for m in ms) == 4
-        assert all(m.name for m in ms)
+        lam = np.linalg.eigvals(plant.A)
+        roots = [r for m in ms for r in m.roots]
+        assert len(roots) == 4  # every root named once, pairs never split
+        for m in ms:
+            assert m.name in allowed
+            assert m.eigenvalue.imag >= 0
+            if m.oscillatory:  # both members of the pair are eigenvalues
+                assert np.min(np.abs(lam - m.eigenvalue)) < 1e-8 * np.max(np.abs(lam))
+                assert np.min(np.abs(lam - np.conj(m.eigenvalue))) < 1e-8 * np.max(np.abs(lam))
+        cover = {}
+        for m in ms:
+            cover[m.name] = cover.get(m.name, 0) + len(m.roots)
+        assert cover == _expected_cover(lam, axis)
+        mags = np.sort(np.abs(lam))
+        if cover.get("phugoid") == 2:  # time-scale separation: the two slowest roots
+            ph = [abs(r) for m in ms if m.name == "phugoid" for r in m.roots]
+            np.testing.assert_allclose(sorted(ph), mags[:2], rtol=1e-8)
+        if "spiral" in cover:  # the slowest real root
+            real = np.sort(np.abs(lam[np.abs(lam.imag) <= 1e-7 * mags[-1]].real))
+            (sp,) = [m for m in ms if m.name == "spiral"]
+            assert abs(sp.eigenvalue) == pytest.approx(real[0], rel=1e-8)
+        # within a name the larger root comes first (the documented order)
+        for name in cover:
+            mags = [abs(m.eigenvalue) for m in ms if m.name == name]
+            assert mags == sorted(mags, reverse=True)
 
 
 def test_neutral_root_at_zero_static_margin_is_exactly_neutral(fc2):

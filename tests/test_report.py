@@ -11,9 +11,15 @@ def test_no_negative_zero_and_fixed_decimals():
 
 
 def test_polynomial_text_eq_5_92(fc2):
+    # Eq. (5.92): lambda^4 + 1.4385 lambda^3 + 0.8222 lambda^2 + 0.7232 lambda + 0.0319,
+    # from the plant (5.91) printed to 4 figures: 2e-4 on top of the printed rounding
     text = fd.format_polynomial(fd.characteristic_polynomial(fd.lateral(fc2)))
-    assert text.startswith("lambda^4 + 1.4386 lambda^3 + 0.8222 lambda^2")
-    assert text.endswith("= 0")
+    assert text.startswith("lambda^4 + ") and text.endswith(" = 0")
+    terms = text.removesuffix(" = 0").split(" + ")
+    coeffs = [float(t.split()[0]) for t in terms[1:]]
+    assert coeffs == pytest.approx([1.4385, 0.8222, 0.7232, 0.0319], abs=2e-4)
+    assert [t.split()[-1] for t in terms[1:4]] == ["lambda^3", "lambda^2", "lambda"]
+    assert fd.format_polynomial([1.0, -2.5, 0.0], decimals=1) == "lambda^2 - 2.5 lambda + 0.0 = 0"
 
 
 def test_mode_table_marks_what_does_not_apply(b747):
@@ -32,7 +38,14 @@ def test_mode_table_object_shows_text_and_html(b747):
 
 def test_condition_tables(b747):
     text = fd.format_condition_table(b747, ["Cm_alpha", "Cn_da"])
-    assert "-0.6290" in text and "-0.0027" in text
+    # Table 5.3: C_m_alpha = -0.629 at condition 7; Table 5.4: C_n_da = -0.0027 at 10
+    row = next(line for line in text.splitlines() if line.startswith("Cm_alpha")).split()
+    assert float(row[3]) == pytest.approx(-0.629, abs=5e-4)
+    row = next(line for line in text.splitlines() if line.startswith("Cn_da")).split()
+    assert float(row[5]) == pytest.approx(-0.0027, abs=5e-5)
+    # the trim C_L row is W/(QS), the table row the printed 1.11 (Eq. 5.49: 1.108)
+    cl = next(line for line in text.splitlines() if line.startswith("CL (trim")).split()
+    assert float(cl[3]) == pytest.approx(1.108, abs=5e-4)
     assert text.splitlines()[0].split() == ["condition", "2", "5", "7", "9", "10"]
     modes_text = fd.format_condition_modes(b747, lambda fc: fd.modes(fd.lateral(fc)))
     assert sum(line.startswith("10 ") for line in modes_text.splitlines()) == 3
