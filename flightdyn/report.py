@@ -132,27 +132,47 @@ def mode_rows(modes, decimals: int = 4) -> list[tuple[str, ...]]:
     return rows
 
 
-def format_mode_table(modes, decimals: int = 4) -> str:
+def _level_cells(modes, levels) -> list[str]:
+    # MIL-F-8785C level per row from {mode name: level} (fd.flying_qualities(fc).levels)
+    if not isinstance(levels, dict):
+        raise InputError(f"levels: expected a dict {{mode name: level}}, got {levels!r}")
+    return [_NA if m.name not in levels else
+            ("beyond 3" if levels[m.name] >= 4 else str(int(levels[m.name]))) for m in modes]
+
+
+def format_mode_table(modes, decimals: int = 4, levels=None) -> str:
     """A fixed-width text table: mode, eigenvalue, wn, zeta, T, t_half, t_double, N_half.
 
     Values that do not apply to a mode (period of a real root, time to double of a
-    stable root) print as '-'.
+    stable root) print as '-'. With ``levels`` ({mode name: level}, e.g.
+    ``fd.flying_qualities(fc).levels``) a last column gives each mode's MIL-F-8785C
+    level ('beyond 3' for 4, '-' for a mode not rated).
     """
     rows = mode_rows(modes, decimals)
+    header = _COLUMNS
+    if levels is not None:
+        header = (*_COLUMNS, "Level")
+        rows = [(*r, c) for r, c in zip(rows, _level_cells(_modes(modes), levels))]
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
-              for i, h in enumerate(_COLUMNS)]
+              for i, h in enumerate(header)]
     def line(cells):
         return "  ".join(c.ljust(widths[0]) if i == 0 else c.rjust(widths[i])
                          for i, c in enumerate(cells)).rstrip()
-    return "\n".join([line(_COLUMNS), line(["-" * w for w in widths])] + [line(r) for r in rows])
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
 
 
-def mode_table_html(modes, decimals: int = 4) -> str:
-    """The mode table as an HTML ``<table>``; unstable modes are marked."""
+def mode_table_html(modes, decimals: int = 4, levels=None) -> str:
+    """The mode table as an HTML ``<table>``; unstable modes are marked. ``levels``:
+    as for :func:`format_mode_table` (a Level column)."""
     modes = _modes(modes)
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in _COLUMNS)
+    rows = mode_rows(modes, decimals)
+    header = _COLUMNS
+    if levels is not None:
+        header = (*_COLUMNS, "Level")
+        rows = [(*r, c) for r, c in zip(rows, _level_cells(modes, levels))]
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = []
-    for m, row in zip(modes, mode_rows(modes, decimals)):
+    for m, row in zip(modes, rows):
         style = ' style="color:#b00020"' if m.eigenvalue.real > 0 else ""
         cells = "".join(f"<td>{html.escape(c)}</td>" for c in row)
         body.append(f"<tr{style}>{cells}</tr>")
@@ -228,8 +248,9 @@ class ModeTable:
     ``text/plain`` form (what nbval compares) is :func:`format_mode_table`.
     """
 
-    def __init__(self, modes, title: str = "", decimals: int = 4):
+    def __init__(self, modes, title: str = "", decimals: int = 4, levels=None):
         self.modes = _modes(modes)
+        self.levels = levels  # {mode name: MIL-F-8785C level}: a Level column
         if not isinstance(title, str):
             raise InputError(f"title: expected a string, got {title!r}")
         decimals = _decimals(decimals)
@@ -237,7 +258,7 @@ class ModeTable:
         self.decimals = decimals
 
     def __str__(self) -> str:
-        body = format_mode_table(self.modes, self.decimals)
+        body = format_mode_table(self.modes, self.decimals, self.levels)
         return f"{self.title}\n{body}" if self.title else body
 
     def __repr__(self) -> str:
@@ -245,7 +266,7 @@ class ModeTable:
 
     def _repr_html_(self) -> str:
         cap = f"<b>{html.escape(self.title)}</b>" if self.title else ""
-        return cap + mode_table_html(self.modes, self.decimals)
+        return cap + mode_table_html(self.modes, self.decimals, self.levels)
 
 
 def _grid(header, rows, left: int = 1) -> str:

@@ -321,3 +321,17 @@ def test_level_boundary_on_a_closed_form(ac):
             and b.quantity == "tau" and {b.from_level, b.to_level} == {1, 2}]
     roll = [m for m in fd.modes(fd.lateral(fc.replace(Cl_p=b.value))) if m.name == "roll"][0]
     assert roll.eigenvalue.real == pytest.approx(-1 / 1.4, abs=1e-8)
+
+
+def test_mode_table_level_column(ac):
+    # the mode tables get a Level column from fq.levels (condition 7: tuck mode Level 3)
+    fc = ac.condition(7)
+    fq = fd.flying_qualities(fc)
+    text = fd.format_mode_table(fd.modes(fd.longitudinal(fc)), levels=fq.levels)
+    lines = text.splitlines()
+    assert lines[0].split()[-1] == "Level"
+    assert [ln.split()[-1] for ln in lines[2:]] == ["1", "3", "3"]  # short period, 2 x phugoid
+    plain = fd.format_mode_table(fd.modes(fd.longitudinal(fc)))
+    assert "Level" not in plain
+    html = fd.ModeTable(fd.modes(fd.lateral(fc)), levels={"dutch roll": 4})._repr_html_()
+    assert "<th>Level</th>" in html and "<td>beyond 3</td>" in html and "<td>-</td>" in html
