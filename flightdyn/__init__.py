@@ -23,6 +23,7 @@ from .aircraft import (
 from .approximations import (
     Approximation,
     Comparison,
+    ComparisonTable,
     approximation_table,
     bairstow,
     compare,
@@ -68,7 +69,7 @@ from .flying_qualities import (
     load_criteria,
     rate_mode,
 )
-from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep
+from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep, tracked_modes
 from .modal import (
     NEUTRAL_TOL,
     PAIR_RTOL,
@@ -160,7 +161,8 @@ __all__ = [
     "neutral_modes", "find_mode", "mode_vector",
     "STATE_ALIASES", "state_conversion", "as_state_space",
     # approximations
-    "Approximation", "Comparison", "short_period_approximation", "phugoid_approximation",
+    "Approximation", "Comparison", "ComparisonTable", "short_period_approximation",
+    "phugoid_approximation",
     "lanchester_phugoid", "roll_approximation", "spiral_approximation",
     "dutch_roll_approximation", "bairstow", "compare", "approximation_table",
     # time responses and phasors
@@ -169,7 +171,7 @@ __all__ = [
     "unit_perturbation", "spring_mass_damper_response", "spring_mass_damper_family",
     "Phasor", "phasor", "lag_deg",
     # parameter loci
-    "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values",
+    "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes",
     # flying qualities (MIL-F-8785C levels)
     "flying_qualities", "flying_qualities_map", "level_boundaries", "rate_mode",
     "load_criteria", "format_criteria_table", "FlyingQualities", "Criterion", "LevelMap",

@@ -52,10 +52,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import readonly
+from ._checks import items_of, number, readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
-from .modal import classify_roots, mode_roots, modes
+from .modal import Mode, classify_roots, mode_roots, modes
 from .statespace import (
     StateSpace,
     lateral,
@@ -64,7 +64,7 @@ from .statespace import (
     longitudinal_implicit,
 )
 
-__all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "PARAMETERS"]
+__all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes", "PARAMETERS"]
 
 #: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
 #: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
@@ -562,6 +562,59 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
     sign = 1.0 if stop > start else -1.0
     found.sort(key=lambda c: sign * (c.value if c.resolved else 0.5 * sum(c.bracket)))
     return found
+
+
+_ORDER = ("short period", "phugoid", "third oscillatory", "dutch roll", "roll", "spiral",
+          "roll-spiral", "oscillatory")
+
+
+def tracked_modes(locus: Locus, plant_modes, value: float) -> tuple[Mode, ...]:
+    """The modes of the swept plant at ``value``, named as the sweep names them.
+
+    A mode table of a plant taken from a sweep (an explorer's slider) should use the
+    tracked names of :func:`sweep`, not the names :func:`flightdyn.modes` gives the
+    plant on its own (naming rule of this module). The roots are matched to the
+    locus columns at the sweep value nearest ``value``; a pair whose two roots sit in
+    columns of different modes (it formed between the samples) gets the name of a
+    newly formed pair.
+
+    Parameters
+    ----------
+    locus : Locus
+        From :func:`sweep` of the same condition and parameter.
+    plant_modes : sequence of Mode
+        ``fd.modes(plant)`` of the plant at ``value``.
+    value : float
+        The parameter value of that plant [parameter units].
+
+    Returns
+    -------
+    tuple of Mode
+        The same roots with the tracked names, in the order of :func:`flightdyn.modes`
+        (by name, the larger root first).
+    """
+    if not isinstance(locus, Locus):
+        raise InputError(f"locus: expected a Locus (fd.sweep), got {type(locus).__name__}")
+    ms = items_of(plant_modes, Mode, "plant_modes", "Mode values (fd.modes(...))")
+    v = number(value, "value")
+    roots, _ = mode_roots(ms)
+    if roots.size != locus.eigenvalues.shape[1]:
+        raise InputError(f"plant_modes: {roots.size} roots, but the locus has "
+                         f"{locus.eigenvalues.shape[1]}")
+    i = int(np.argmin(np.abs(locus.values - v)))
+    lam = locus.eigenvalues[i]
+    perm = _PERMS[_best_perm(np.abs(lam[None, :] - roots[:, None]) ** 2)]  # root k -> column
+    names = locus.mode_names[i]
+    out, k = [], 0
+    for m in ms:
+        cols = perm[k:k + len(m.roots)]
+        k += len(m.roots)
+        got = {str(names[c]) for c in cols}
+        name = got.pop() if len(got) == 1 else _combined(*sorted(got), locus.axis)
+        out.append(dataclasses.replace(m, name=name))
+    out.sort(key=lambda m: (_ORDER.index(m.name) if m.name in _ORDER else len(_ORDER),
+                            -abs(m.eigenvalue)))
+    return tuple(out)
 
 
 def _check_bounds(bounds) -> tuple[float, float]:

@@ -371,3 +371,23 @@ def test_singular_plant_names_the_value(fc2):
         sweep(fc2, "CL_alphadot", [0.0, singular])
     with pytest.raises(fd.InputError, match="fc: expected a FlightCondition"):
         sweep("b747", "Cl_beta", [0.1], axis="lateral")
+
+
+def test_tracked_modes_give_a_swept_plant_the_sweep_names(b747):
+    # the mode table of the explorer's plant at SM = -0.045 (condition 5): fd.modes alone
+    # calls the continuous phugoid pair 'third oscillatory' and a short-period root
+    # 'phugoid'; with the sweep's names they are what their branches are
+    fc5 = b747.condition(5)
+    loc = sweep(fc5, "static_margin", np.linspace(0.30, -0.05, 351))
+    ms = fd.modes(plant(fc5, "static_margin", -0.045))
+    assert {m.name for m in ms} == {"short period", "phugoid", "third oscillatory"}
+    named = loci.tracked_modes(loc, ms, -0.045)
+    assert [m.name for m in named] == ["short period", "short period", "phugoid"]
+    assert named[-1].oscillatory and all(not m.oscillatory for m in named[:2])
+    # the same roots, only renamed
+    np.testing.assert_allclose(sorted(abs(m.eigenvalue) for m in named),
+                               sorted(abs(m.eigenvalue) for m in ms), rtol=1e-15)
+    with pytest.raises(fd.InputError, match="^locus"):
+        loci.tracked_modes("loc", ms, 0.0)
+    with pytest.raises(fd.InputError, match="^plant_modes"):
+        loci.tracked_modes(loc, ms[:1], 0.0)
