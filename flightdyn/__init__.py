@@ -65,6 +65,7 @@ from .flying_qualities import (
     flying_qualities,
     flying_qualities_map,
     format_criteria_table,
+    format_level_summary,
     level_boundaries,
     load_criteria,
     rate_mode,
@@ -138,7 +139,7 @@ __version__ = "0.1.0"
 def __getattr__(name):
     # fd.plotting / fd.widgets import matplotlib and ipywidgets only when first used,
     # so the command line and the compute API stay light
-    if name in ("plotting", "widgets", "control_explorer"):
+    if name in ("plotting", "widgets", "control_explorer", "fq_explorer"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)
@@ -174,8 +175,8 @@ __all__ = [
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes",
     # flying qualities (MIL-F-8785C levels)
     "flying_qualities", "flying_qualities_map", "level_boundaries", "rate_mode",
-    "load_criteria", "format_criteria_table", "FlyingQualities", "Criterion", "LevelMap",
-    "LevelBoundary", "BEYOND_LEVEL_3",
+    "load_criteria", "format_criteria_table", "format_level_summary", "FlyingQualities",
+    "Criterion", "LevelMap", "LevelBoundary", "BEYOND_LEVEL_3",
     # flight paths: where the airplane goes in each mode
     "FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES",
     # control inputs, transfer functions, feedback
@@ -185,7 +186,7 @@ __all__ = [
     "gain_for_level", "short_period_plant",
     "WASHOUT",
     # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
-    "plotting", "widgets", "control_explorer",
+    "plotting", "widgets", "control_explorer", "fq_explorer",
     # text output
     "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
     "mode_table_html", "modes_json", "ModeTable",

@@ -88,6 +88,7 @@ __all__ = [
     "rate_mode",
     "format_criteria_table",
     "format_level_table",
+    "format_level_summary",
     "n_alpha",
 ]
 
@@ -341,6 +342,8 @@ class FlyingQualities:
         |phi/beta| of the Dutch-roll eigenvector [-] (nan without a Dutch roll).
     notes : tuple of str
         The rules applied where a mode's character does not fit its criterion.
+    condition : str
+        The condition's number ("2", "5", ...).
     """
 
     label: str
@@ -351,6 +354,7 @@ class FlyingQualities:
     n_alpha: float
     phi_beta: float
     notes: tuple[str, ...] = ()
+    condition: str = ""
 
     @property
     def levels(self) -> dict[str, int]:
@@ -759,7 +763,7 @@ def flying_qualities(fc: FlightCondition, category: str | None = None,
                                  "MIL-F-8785C 3.3.1.4 (coupled roll-spiral oscillation)", "-",
                                  ((-math.inf, math.inf),) * 3, True))
     return FlyingQualities(fc.label, cls, cat, tuple(out), lon_modes + lat_modes,
-                           n_alpha(fc), phi_beta, tuple(notes))
+                           n_alpha(fc), phi_beta, tuple(notes), fc.number)
 
 
 # -- text tables ----------------------------------------------------------------------------
@@ -816,6 +820,38 @@ def format_level_table(fq: FlyingQualities) -> str:
         foot.append("?: limit not confirmed in public transcriptions (see the criteria file)")
     foot += list(fq.notes)
     return "\n".join([_title(fq), body, *foot])
+
+
+def format_level_summary(ratings) -> str:
+    """One line per flight condition: category and the level of every mode.
+
+    Parameters
+    ----------
+    ratings : iterable of FlyingQualities
+        e.g. ``[fd.flying_qualities(fc) for fc in fd.load_aircraft("b747")]``.
+    """
+    ratings = list(ratings)
+    if not ratings or not all(isinstance(r, FlyingQualities) for r in ratings):
+        raise InputError("ratings: expected FlyingQualities values (fd.flying_qualities(fc))")
+    header = ("condition", "class", "cat.", *MODES, "worst")
+    rows = []
+    for r in ratings:
+        number = r.condition or r.label
+        cells = []
+        for m in MODES:
+            lv = r.levels.get(m)
+            if lv is None:
+                cells.append("-")
+                continue
+            text = "beyond 3" if lv >= BEYOND_LEVEL_3 else str(lv)
+            cells.append(text + (f" ({r.limiting(m).quantity})" if lv > 1 else ""))
+        worst = "beyond 3" if r.level >= BEYOND_LEVEL_3 else str(r.level)
+        rows.append((number, r.aircraft_class, r.category, *cells, worst))
+    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(header)]
+
+    def line(cells):
+        return "  ".join(c.ljust(widths[i]) for i, c in enumerate(cells)).rstrip()
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
 
 
 def format_criteria_table(aircraft_class: str = "III", criteria: Specification | None = None,

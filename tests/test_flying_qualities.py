@@ -335,3 +335,13 @@ def test_mode_table_level_column(ac):
     assert "Level" not in plain
     html = fd.ModeTable(fd.modes(fd.lateral(fc)), levels={"dutch roll": 4})._repr_html_()
     assert "<th>Level</th>" in html and "<td>beyond 3</td>" in html and "<td>-</td>" in html
+
+
+def test_level_summary_of_the_five_conditions(ac):
+    text = fd.format_level_summary([fd.flying_qualities(fc) for fc in ac])
+    rows = {ln.split()[0]: ln for ln in text.splitlines()[2:]}
+    assert list(rows) == ["2", "5", "7", "9", "10"]
+    # condition 9: Dutch roll zeta*wn = 0.0445 rad/s < 0.05 (Level 2 minimum) -> Level 3
+    assert "3 (zeta_wn)" in rows["9"] and rows["9"].split()[-1] == "3"
+    with pytest.raises(fd.InputError, match="ratings"):
+        fd.format_level_summary([])
