@@ -40,7 +40,7 @@ import numpy as np
 
 from ._checks import number, readonly
 from .errors import InputError
-from .modal import NEUTRAL_TOL, mode_vector, modes, neutral_modes, unstable_modes
+from .modal import NEUTRAL_TOL, mode_roots, mode_vector, modes, neutral_modes, unstable_modes
 from .statespace import StateSpace, as_state_space, state_conversion
 
 __all__ = [
@@ -577,12 +577,8 @@ class ModalExpansion:
 
 
 def _names_per_eigenvalue(sys: StateSpace, lam: np.ndarray) -> tuple[str, ...]:
-    ms = modes(sys)
-    names = []
-    for li in lam:
-        cand = [(abs(r - li), m.name) for m in ms for r in m.roots]
-        names.append(min(cand)[1] if cand else "")
-    return tuple(names)
+    roots, root_names = mode_roots(modes(sys))
+    return tuple(root_names[int(np.argmin(np.abs(roots - li)))] for li in lam)
 
 
 def modal_expansion(system, x0, t) -> ModalExpansion:

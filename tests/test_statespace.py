@@ -204,3 +204,22 @@ def test_state_conversion_is_the_one_alias_table(fc2):
     assert fd.STATE_ALIASES == {"alpha": "w", "beta": "v", "u/u0": "u"}
     with pytest.raises(fd.InputError, match="no trim speed"):
         fd.state_conversion(lon.states, "alpha")
+
+
+def test_one_copy_of_the_shared_logic():
+    # issue 10 item 7: one alias table, one coercion, no private helper imported across
+    # modules (the shared helpers are public in the lowest module that needs them)
+    import ast
+    from pathlib import Path
+
+    root = Path(fd.__file__).parent
+    for path in sorted(root.glob("*.py")):
+        text = path.read_text()
+        tree = ast.parse(text)
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.level == 1:
+                private = [a.name for a in node.names if a.name.startswith("_")]
+                assert not private, f"{path.name} imports {private} from .{node.module}"
+        if path.name != "statespace.py":
+            assert '"alpha": "w"' not in text and '"w": "alpha"' not in text, path.name
+        assert 'hasattr(fc, "X_u")' not in text, path.name
