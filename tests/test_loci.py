@@ -391,3 +391,27 @@ def test_tracked_modes_give_a_swept_plant_the_sweep_names(b747):
         loci.tracked_modes("loc", ms, 0.0)
     with pytest.raises(fd.InputError, match="^plant_modes"):
         loci.tracked_modes(loc, ms[:1], 0.0)
+
+
+def test_unresolvable_bracket_is_reported_unresolved_not_at_its_midpoint(fc2, monkeypatch):
+    # issue 10 item 6: with no subdivision allowed, an interval holding several events
+    # cannot be resolved: it is reported so, with its bracket, never as a midpoint value
+    monkeypatch.setattr(loci, "_MAX_DEPTH", 0)
+    cvs = critical_values(fc2, "static_margin", (0.22, -0.05), n=3)
+    unresolved = [c for c in cvs if not c.resolved]
+    assert unresolved
+    for c in unresolved:
+        assert np.isnan(c.value) and c.bracket[0] != c.bracket[1]
+        assert "unresolved between" in str(c)
+    mids = {0.5 * (0.22 + 0.085), 0.5 * (0.085 - 0.05)}
+    assert not any(c.value in mids for c in cvs)
+
+
+def test_locus_stability_uses_the_one_classifier(fc2):
+    # at SM = 0 a phugoid root is 0 up to round-off: neutral, so not unstable
+    loc = sweep(fc2, "static_margin", [0.1, 0.0, -0.02])
+    assert loc.neutral[1].sum() == 1 and not loc.neutral[0].any()
+    assert loc.stable.tolist() == [True, True, False]
+    ms = fd.modes(plant(fc2, "static_margin", 0.0))
+    assert [m.name for m in fd.neutral_modes(ms)] == ["phugoid"]
+

@@ -378,3 +378,16 @@ def test_mode_roots_unstable_and_neutral_helpers(b747):
     neutral = fd.modes(fd.longitudinal(b747.condition(2).with_static_margin(0.0)))
     assert [m.name for m in fd.neutral_modes(neutral)] == ["phugoid"]
     assert all(m.neutral and not m.stable and not m.unstable for m in fd.neutral_modes(neutral))
+
+
+def test_modal_is_a_module_and_modes_the_function():
+    # issue 10 item 8: `import flightdyn.modes as m` gave the function, not the module
+    import importlib
+    import types
+
+    import flightdyn.modal as modal
+
+    assert isinstance(modal, types.ModuleType) and modal.modes is fd.modes
+    assert callable(fd.modes) and not isinstance(fd.modes, types.ModuleType)
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("flightdyn.modes")
