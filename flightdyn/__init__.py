@@ -55,7 +55,7 @@ from .control import (
 )
 from .derivatives import DERIVATIVE_UNITS, Derivatives, as_derivatives, dimensional_derivatives
 from .errors import DataError, FlightdynError, InputError
-from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant
+from .flightpath import KINEMATIC_STATES, FlightPath, flight_path, flight_path_plant, mode_span
 from .flying_qualities import (
     BEYOND_LEVEL_3,
     Criterion,
@@ -139,7 +139,7 @@ __version__ = "0.1.0"
 def __getattr__(name):
     # fd.plotting / fd.widgets import matplotlib and ipywidgets only when first used,
     # so the command line and the compute API stay light
-    if name in ("plotting", "widgets", "control_explorer", "fq_explorer"):
+    if name in ("plotting", "widgets", "control_explorer", "fq_explorer", "flightpath_explorer"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)
@@ -178,7 +178,7 @@ __all__ = [
     "load_criteria", "format_criteria_table", "format_level_summary", "FlyingQualities",
     "Criterion", "LevelMap", "LevelBoundary", "BEYOND_LEVEL_3",
     # flight paths: where the airplane goes in each mode
-    "FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES",
+    "FlightPath", "flight_path", "flight_path_plant", "mode_span", "KINEMATIC_STATES",
     # control inputs, transfer functions, feedback
     "TransferFunction", "FrequencyResponse", "transfer_function", "frequency_response",
     "step_response", "pulse_response", "doublet_response", "feedback", "gain_locus",

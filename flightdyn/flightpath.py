@@ -61,11 +61,11 @@ import numpy as np
 from ._checks import number, readonly
 from .atmosphere import G0
 from .errors import InputError
-from .modal import Mode, mode_vector
+from .modal import Mode, find_mode, mode_vector
 from .response import Response, forced_response, free_response, mode_initial_condition, simulate
 from .statespace import StateSpace, state_conversion
 
-__all__ = ["FlightPath", "flight_path", "flight_path_plant", "KINEMATIC_STATES"]
+__all__ = ["FlightPath", "flight_path", "flight_path_plant", "mode_span", "KINEMATIC_STATES"]
 
 #: Kinematic states appended to each plant, and their units.
 KINEMATIC_STATES = {
@@ -243,6 +243,28 @@ def flight_path_plant(plant) -> StateSpace:
         A[n + 1, n] = u0
     return StateSpace(A, B, tuple(plant.states) + names, tuple(plant.state_units) + units,
                       plant.inputs, plant.input_units, "generic", u0, plant.exact)
+
+
+def mode_span(plant, mode, periods: float = 2.0, time_constants: float = 3.0,
+              longest: float = 600.0) -> float:
+    """A time span [s] that shows a mode's motion.
+
+    ``periods`` damped periods 2 pi / eta of an oscillatory mode (Eq. 5.25), or
+    ``time_constants`` time constants 1/|xi| of a real root, at most ``longest``.
+
+    Parameters
+    ----------
+    plant : StateSpace
+    mode : str or Mode
+        e.g. 'phugoid', 'dutch roll', 'spiral'.
+    """
+    m = find_mode(plant, mode)
+    lam = complex(m.eigenvalue)
+    if m.oscillatory:
+        span = periods * 2.0 * np.pi / lam.imag  # Eq. (5.25)
+    else:
+        span = time_constants / max(abs(lam.real), 1e-12)
+    return float(min(span, longest))
 
 
 def _initial_state(plant: StateSpace, x0, amplitude, state):

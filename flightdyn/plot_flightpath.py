@@ -44,8 +44,7 @@ from matplotlib.patches import Polygon
 from matplotlib.transforms import Affine2D, ScaledTranslation
 
 from .errors import InputError
-from .flightpath import FlightPath, flight_path
-from .modal import find_mode
+from .flightpath import FlightPath, flight_path, mode_span
 from .statespace import StateSpace
 
 __all__ = [
@@ -524,11 +523,12 @@ class ModeMotionPlot(_Plot):
     {name: Line2D}, ``cursor`` (Line2D), ``time_text``, ``k`` (current sample).
     """
 
-    def __init__(self, fig, fp, exaggeration, symbols, owns):
+    def __init__(self, fig, fp, exaggeration, symbols, owns, margins=None):
         self.figure, self.owns_figure = fig, owns
         lateral = fp.axis == "lateral"
+        kw = dict(margins or {})
         if lateral:
-            gs = fig.add_gridspec(3, 1, height_ratios=[2.2, 1.0, 1.6])
+            gs = fig.add_gridspec(3, 1, height_ratios=[2.2, 1.0, 1.6], **kw)
             ax_top = fig.add_subplot(gs[0])
             ax_rear = fig.add_subplot(gs[1])
             self.history_ax = fig.add_subplot(gs[2])
@@ -536,7 +536,7 @@ class ModeMotionPlot(_Plot):
                                             symbols=symbols, marker=True),
                           plot_rear_view(fp, ax=ax_rear, symbols=symbols, marker=True)]
         else:
-            gs = fig.add_gridspec(2, 1, height_ratios=[2.0, 1.6])
+            gs = fig.add_gridspec(2, 1, height_ratios=[2.0, 1.6], **kw)
             ax_side = fig.add_subplot(gs[0])
             self.history_ax = fig.add_subplot(gs[1])
             self.views = [plot_vertical_path(fp, ax=ax_side, exaggeration=exaggeration,
@@ -611,7 +611,7 @@ class ModeMotionPlot(_Plot):
 
 
 def plot_mode_motion(fp, *, fig=None, exaggeration=None, symbols: int = 7,
-                     figsize=None) -> ModeMotionPlot:
+                     figsize=None, margins=None) -> ModeMotionPlot:
     """The motion of a flight path: path view(s) with a moving symbol, time histories.
 
     Parameters
@@ -626,6 +626,9 @@ def plot_mode_motion(fp, *, fig=None, exaggeration=None, symbols: int = 7,
         Static symbols per view.
     figsize : (float, float), optional
         Size [in] of a new figure.
+    margins : dict, optional
+        Fixed subplot margins (``left``, ``right``, ``bottom``, ``top``, ``hspace``:
+        fractions of the figure) for a figure without a layout engine.
 
     Returns
     -------
@@ -635,16 +638,7 @@ def plot_mode_motion(fp, *, fig=None, exaggeration=None, symbols: int = 7,
     owns = fig is None
     if owns:
         fig = _new_figure(figsize or ((9.0, 6.4) if fp.axis == "lateral" else (9.0, 5.0)))
-    return ModeMotionPlot(fig, fp, exaggeration, symbols, owns)
-
-
-def _default_span(plant: StateSpace, mode) -> float:
-    """A time span [s] that shows a mode: 2 periods, or 3 time constants (<= 600 s)."""
-    m = find_mode(plant, mode)
-    lam = complex(m.eigenvalue)
-    if m.oscillatory:
-        return 2.0 * (2.0 * math.pi / lam.imag)
-    return min(3.0 / max(abs(lam.real), 1e-9), 600.0)
+    return ModeMotionPlot(fig, fp, exaggeration, symbols, owns, margins)
 
 
 def _source_path(source, mode, t, amplitude, state) -> FlightPath:
@@ -656,7 +650,7 @@ def _source_path(source, mode, t, amplitude, state) -> FlightPath:
         if mode is None:
             raise InputError("mode: needed with a plant, e.g. 'phugoid' or 'dutch roll'")
         if t is None:
-            t = np.linspace(0.0, _default_span(source, mode), 241)
+            t = np.linspace(0.0, mode_span(source, mode), 241)
         return flight_path(source, mode, t, amplitude, state=state)
     raise InputError(f"source: expected a FlightPath or a plant (StateSpace), "
                      f"got {type(source).__name__}")
