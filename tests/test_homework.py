@@ -9,6 +9,7 @@ from __future__ import annotations
 import ast
 import importlib.util
 import os
+import re
 from pathlib import Path
 
 import nbformat
@@ -24,6 +25,12 @@ _spec.loader.exec_module(mh)
 
 EXPECTED = ["hw1_spring_mass_damper.ipynb", "hw2_longitudinal_approximations.ipynb",
             "hw3_dihedral_weathercock_design.ipynb"]
+#: The section notebooks whose "Think" questions each master's answer key answers.
+ANSWER_KEYS = {
+    "hw1_spring_mass_damper": ["01_spring_mass_damper"],
+    "hw2_longitudinal_approximations": ["02_longitudinal_modes", "05_boeing_747_conditions"],
+    "hw3_dihedral_weathercock_design": ["03_lateral_modes", "04_root_loci"],
+}
 MASTERS = mh.masters()
 IDS = [p.stem for p in MASTERS]
 
@@ -202,7 +209,8 @@ def test_student_version_content(path, student_dir):
         if cell.cell_type == "code":
             assert cell.outputs == [] and cell.execution_count is None
             assert "execution" not in cell.metadata
-    kept = [c for c in master.cells if mh.SOLUTION not in mh.tags(c)]
+    assert role_cells(student, mh.ANSWER_KEY) == []
+    kept = [c for c in master.cells if not mh.tags(c) & mh.INSTRUCTOR_ONLY]
     assert [c.source for c in student.cells] == [c.source for c in kept]
     for role in (mh.STUB, mh.CHECK):
         assert len(role_cells(student, role)) == len(role_cells(master, role)) > 0
@@ -226,6 +234,51 @@ def test_student_version_fails_at_its_first_check(path, student_dir):
     for i, c in enumerate(nb.cells):
         if c.cell_type == "code":
             assert (c.execution_count is not None) == (i <= failed), i
+
+
+def _think_numbers(notebook: Path) -> list[int]:
+    """Numbers of the "Think" questions of a section notebook (its '## Think' list)."""
+    text = "\n".join(c.source for c in read(notebook).cells if c.cell_type == "markdown")
+    think = text.split("## Think", 1)[1]
+    return [int(n) for n in re.findall(r"^(\d+)\. ", think, flags=re.M)]
+
+
+def test_answer_key_rules():
+    nb = read(MASTERS[0])
+    i, key = role_cells(nb, mh.ANSWER_KEY)[0]
+    nb.cells.append(nbformat.v4.new_code_cell("print(1)", metadata={"tags": [mh.ANSWER_KEY]}))
+    nb.cells.append(nbformat.v4.new_markdown_cell(
+        "k", metadata={"tags": [mh.ANSWER_KEY, mh.SOLUTION]}))
+    problems = mh.check_master(nb)
+    assert any("answer-key cell is code" in p for p in problems)
+    assert any("at most one" in p for p in problems)
+    assert key.cell_type == "markdown" and mh.ANSWER_KEY in mh.INSTRUCTOR_ONLY
+
+
+@pytest.mark.parametrize("path", MASTERS, ids=IDS)
+def test_master_answers_every_think_question(path):
+    """Each master ends with an answer key (tag 'answer-key') covering every Think
+    question of its section notebooks, labelled '**NN · Think k.**'."""
+    keys = role_cells(read(path), mh.ANSWER_KEY)
+    assert keys, f"{path.name}: no answer-key cell"
+    text = "\n".join(c.source for _, c in keys)
+    for name in ANSWER_KEYS[path.stem]:
+        numbers = _think_numbers(ROOT / "notebooks" / f"{name}.ipynb")
+        assert numbers == list(range(1, len(numbers) + 1)) and numbers, name
+        for k in numbers:
+            assert f"**{name[:2]} · Think {k}.**" in text, f"{path.name}: {name} Think {k}"
+
+
+@pytest.mark.parametrize("path", MASTERS, ids=IDS)
+def test_student_version_has_no_answer_key(path, student_dir):
+    """The built student version drops the answer key (and every solution)."""
+    master, student = read(path), read(student_dir / path.name)
+    key_text = [c.source for _, c in role_cells(master, mh.ANSWER_KEY)]
+    assert key_text
+    assert role_cells(student, mh.ANSWER_KEY) == [] and role_cells(student, mh.SOLUTION) == []
+    sources = [c.source for c in student.cells]
+    assert not any(k in sources for k in key_text)
+    assert not any("answer key" in s.lower() for s in sources)
 
 
 def test_cli_writes_what_it_says(tmp_path, capsys):

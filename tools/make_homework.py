@@ -2,9 +2,11 @@
 
 A master (``notebooks/homework/hw*.ipynb``) holds the questions, cells tagged
 ``solution``, stub cells tagged ``stub`` and ``nbval-skip`` (placed *before* the
-solution they stand in for) and check cells tagged ``check``. The student version
-is the master run through nbconvert's ``TagRemovePreprocessor``
-(``remove_cell_tags={"solution"}``) and ``ClearOutputPreprocessor``, plus one small
+solution they stand in for), check cells tagged ``check`` and the instructor's answer
+key to the "Think" questions of the section notebooks, in markdown cells tagged
+``answer-key``. The student version is the master run through nbconvert's
+``TagRemovePreprocessor`` (``remove_cell_tags={"solution", "answer-key"}``) and
+``ClearOutputPreprocessor``, plus one small
 preprocessor that drops the ``nbval-skip`` tag from the stubs (a student's filled-in
 stub should run under nbval) and the execution timestamps.
 
@@ -38,9 +40,12 @@ SOLUTION = "solution"
 STUB = "stub"
 CHECK = "check"
 SKIP = "nbval-skip"
+ANSWER_KEY = "answer-key"
+#: Cells with these tags are instructor-only: the student version drops them.
+INSTRUCTOR_ONLY = frozenset({SOLUTION, ANSWER_KEY})
 
 __all__ = [
-    "SOLUTION", "STUB", "CHECK", "SKIP", "HOMEWORK", "BUILD",
+    "SOLUTION", "STUB", "CHECK", "SKIP", "ANSWER_KEY", "INSTRUCTOR_ONLY", "HOMEWORK", "BUILD",
     "tags", "masters", "check_master", "student_notebook", "build", "build_all",
     "SkipTaggedClient", "execute", "execute_master", "main",
 ]
@@ -60,13 +65,15 @@ def check_master(nb) -> list[str]:
     """Structural problems of a master notebook (an empty list if it is fine).
 
     Rules: it has solution, stub and check cells; a cell carries at most one of
-    those three tags; every stub is tagged ``nbval-skip`` and is followed directly by
-    a solution cell of the same type (so executing the master top to bottom, stubs
-    included or not, leaves the solution's values); every check cell is a code cell.
+    the tags solution, stub, check and answer-key; every stub is tagged
+    ``nbval-skip`` and is followed directly by a solution cell of the same type (so
+    executing the master top to bottom, stubs included or not, leaves the solution's
+    values); every check cell is a code cell; every answer-key cell is a markdown
+    cell (the key is read by the grader, never run).
     """
     problems = []
     cells = nb.cells
-    roles = [tags(c) & {SOLUTION, STUB, CHECK} for c in cells]
+    roles = [tags(c) & {SOLUTION, STUB, CHECK, ANSWER_KEY} for c in cells]
     for role in (SOLUTION, STUB, CHECK):
         if not any(role in r for r in roles):
             problems.append(f"no cell tagged {role!r}")
@@ -84,6 +91,8 @@ def check_master(nb) -> list[str]:
                                 f"{nxt.cell_type} solution")
         if CHECK in role and cell.cell_type != "code":
             problems.append(f"cell {i}: check cell is {cell.cell_type}, not code")
+        if ANSWER_KEY in role and cell.cell_type != "markdown":
+            problems.append(f"cell {i}: answer-key cell is {cell.cell_type}, not markdown")
     return problems
 
 
@@ -104,7 +113,7 @@ class _StudentTags(Preprocessor):
 def _exporter() -> NotebookExporter:
     c = Config()
     c.TagRemovePreprocessor.enabled = True
-    c.TagRemovePreprocessor.remove_cell_tags = {SOLUTION}
+    c.TagRemovePreprocessor.remove_cell_tags = set(INSTRUCTOR_ONLY)
     c.ClearOutputPreprocessor.enabled = True
     c.ClearOutputPreprocessor.remove_metadata_fields = {"collapsed", "scrolled", "execution"}
     exporter = NotebookExporter(config=c)
@@ -226,11 +235,12 @@ def main(argv=None) -> int:
             return 1
         master = nbformat.read(p, as_version=4)
         removed = sum(SOLUTION in tags(c) for c in master.cells)
+        keys = sum(ANSWER_KEY in tags(c) for c in master.cells)
         student = nbformat.read(out, as_version=4)
         n_stub = sum(STUB in tags(c) for c in student.cells)
         n_check = sum(CHECK in tags(c) for c in student.cells)
         print(f"wrote {_show(out)}: {len(student.cells)} cells, {removed} solution cells "
-              f"removed, {n_stub} stubs, {n_check} checks")
+              f"and {keys} answer-key cells removed, {n_stub} stubs, {n_check} checks")
     return 0
 
 
