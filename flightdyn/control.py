@@ -837,10 +837,12 @@ def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
     -------
     dict
         {mode name: {quantity: level, ..., 'mode': worst level}} for the modes named
-        'dutch roll', 'roll' and 'spiral' (a mode coupled with the washout root, e.g.
-        'roll-washout', is not rated and is left out).
+        'dutch roll', 'roll' and 'spiral'. A coupled roll-spiral oscillation rates both
+        roll and spiral Level 3 if stable, 4 (beyond Level 3) if not, as
+        :func:`flightdyn.flying_qualities` does; a mode coupled with the washout root
+        ('roll-washout', 'spiral-washout') has no criterion and is left out.
     """
-    from .flying_qualities import rate_mode
+    from .flying_qualities import BEYOND_LEVEL_3, rate_mode
 
     sys = _plant(plant)
     if "phi" not in sys.states:
@@ -862,6 +864,12 @@ def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
         elif m.name == "spiral":
             t2 = math.log(2.0) / lam.real if lam.real > 0 else math.inf  # Eq. (5.26)
             out[m.name] = rate_mode(m.name, category, aircraft_class, t_double=t2)
+        elif m.name == "roll-spiral":
+            # coupled roll-spiral oscillation: Level 3 if stable, beyond Level 3 if not
+            # (the rule of flightdyn.flying_qualities, MIL-F-8785C 3.3.1.4)
+            lv = 3 if lam.real < 0 else BEYOND_LEVEL_3
+            for name in ("roll", "spiral"):
+                out.setdefault(name, {"coupled roll-spiral": lv, "mode": lv})
     return out
 
 

@@ -499,3 +499,15 @@ def test_gain_for_level_condition_9(b747):
                             phi_beta=phi_beta)["mode"]
 
     assert level(K) == 1 and level(0.999 * K) > 1
+
+
+def test_closed_loop_levels_coupled_roll_spiral_is_level_3(b747):
+    """Condition 9, K = -1.2 s without washout: numpy finds two complex pairs (the Dutch
+    roll and a coupled roll-spiral oscillation, stable), which the flying-qualities rule
+    rates Level 3 for roll and spiral."""
+    lat = fd.lateral(b747.condition(9))
+    lam = np.linalg.eigvals(fd.feedback(lat, "r", "delta_r", -1.2).A)
+    assert np.sum(lam.imag > 1e-6) == 2 and np.all(lam.real < 0)
+    rated = fd.closed_loop_levels(lat, -1.2)
+    assert rated["roll"]["mode"] == 3 and rated["spiral"]["mode"] == 3
+    assert rated["dutch roll"]["mode"] == 1
