@@ -454,11 +454,11 @@ def mode_vector(system, mode) -> tuple[Mode, np.ndarray]:
         raise InputError(f"mode: {m!r} is not a mode of this system (nearest eigenvalue "
                          f"{complex(lam[i]):.5g})")
     v = vec[:, i]
-    if abs(lam[i].imag) <= 1e-12 * max(1.0, abs(lam[i])):
-        v = v.real.astype(complex)
     k = int(np.argmax(np.abs(v)))
-    v = v / v[k]
+    v = v / v[k]  # largest component 1 (phase 0)
     v[k] = 1.0
+    if not m.oscillatory and not classify_roots(lam)[0][i]:  # a real root: a real vector
+        v = v.real.astype(complex)
     return m, v
 
 

@@ -105,6 +105,10 @@ def test_every_condition_gives_a_named_mode_table(b747, number):
     assert len(sp) == 1 and sp[0].oscillatory and sp[0].stable
     text = fd.format_mode_table(lon + lat)
     assert "short period" in text and "spiral" in text
+    # a name never covers both a pair and real roots in one table (issue 10 item 3)
+    for ms in (lon, lat):
+        for name in {m.name for m in ms}:
+            assert len({m.oscillatory for m in ms if m.name == name}) == 1, (number, name)
 
 
 def test_condition_7_phugoid_is_two_real_roots_one_unstable(b747):
