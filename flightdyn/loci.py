@@ -469,8 +469,9 @@ def sweep(fc: FlightCondition, parameter: str, values, axis: str = "longitudinal
     Returns
     -------
     Locus
-        Eigenvalues (N, 4) [1/s] with continuous columns and the mode name of each
-        root at each value.
+        Eigenvalues (N, 4) [1/s] with continuous columns and the tracked mode name
+        of each root at each value (named at ``values[0]`` by :func:`flightdyn.modes`,
+        then carried along each column; see the naming rule of this module).
 
     Raises
     ------
