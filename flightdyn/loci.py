@@ -24,15 +24,18 @@ Mode names are decided once, not point by point:
      longitudinal plant (Fig. 5.7) or the **roll-spiral** oscillation of the lateral
      plant (a pair of any other two lateral parents is named 'oscillatory');
    * a complex pair that meets the real axis and splits keeps its name on both real
-     roots (a non-oscillatory phugoid, condition 7; a Dutch roll split into two real
-     roots, one of which can be a directional divergence for C_n_beta < 0).
+     roots (a non-oscillatory phugoid, condition 7; at condition 2 the Dutch roll,
+     already unstable below C_n_beta ~ -0.032, splits into two real, diverging roots
+     below C_n_beta ~ -0.268: the directional divergence, reported as 'dutch roll').
 
 So a name never jumps from one column to another, and a stability boundary is
 reported for the mode whose branch crosses the imaginary axis (a short-period root
 moving through the origin is a static divergence of the short period). The names of
 a root are therefore those of the sweep, not always those :func:`flightdyn.modes`
-would give to that plant on its own. Whether a root is one of a complex pair is
-decided by :func:`flightdyn.modal.classify_roots`, the classifier of every module.
+would give to that plant on its own; :func:`tracked_modes` renames the modes of a
+swept plant (an explorer's slider value) accordingly. Whether a root is one of a
+complex pair is decided by :func:`flightdyn.modal.classify_roots`, the classifier of
+every module.
 
 Speed. Every entry of I_n and A_n (Eqs. 5.41, 5.82) is affine in any single
 coefficient, and so is the plant A = I_n^-1 A_n for every coefficient except
