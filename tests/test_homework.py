@@ -237,9 +237,11 @@ def test_student_version_fails_at_its_first_check(path, student_dir):
 
 
 def _think_numbers(notebook: Path) -> list[int]:
-    """Numbers of the "Think" questions of a section notebook (its '## Think' list)."""
+    """Numbers of the chapter-level "Think" questions of a section notebook: the list
+    under its '## Think' heading (not a section's own '### Think'), up to the next heading."""
     text = "\n".join(c.source for c in read(notebook).cells if c.cell_type == "markdown")
-    think = text.split("## Think", 1)[1]
+    think = re.split(r"^## Think\s*$", text, flags=re.M)[1]
+    think = re.split(r"^#", think, flags=re.M)[0]
     return [int(n) for n in re.findall(r"^(\d+)\. ", think, flags=re.M)]
 
 
