@@ -396,6 +396,10 @@ class BlitManager:
         self._background = canvas.copy_from_bbox(self.figure.bbox)
         self._draw_animated()
         self._view = self._view_state()
+        # drawn: what the canvas shows matches the artists. (Drawing the animated artists
+        # marks some children stale; left so, pyplot's post-execute draw_all, which ipykernel
+        # also runs after every comm message, would request another draw: a draw loop.)
+        self.figure.stale = False
 
     def _draw_animated(self):
         for a in self._artists:
@@ -415,6 +419,7 @@ class BlitManager:
         self.canvas.restore_region(self._background)
         self._draw_animated()
         self.canvas.blit(self.figure.bbox)
+        self.figure.stale = False  # shown (see _on_draw)
         self.blits += 1
         return "blit"
 

@@ -204,6 +204,12 @@ def _make_figure(figsize, backend: str):
 
         with plt.ioff():
             fig = plt.figure(figsize=figsize, layout="none")
+        # The explorer redraws itself (blit or draw_idle per update). pyplot's
+        # interactive-mode hook (Figure.stale_callback, see matplotlib's "Interactive
+        # figures": stale artists) would add a draw_idle per stale artist, and the
+        # animated artists drawn after each draw made it a draw -> draw_idle loop
+        # (BlitManager also marks the figure drawn, for pyplot's post-execute draw_all).
+        fig.stale_callback = None
         canvas = fig.canvas
         canvas.header_visible = canvas.footer_visible = canvas.resizable = False
         canvas.toolbar_position = "left"

@@ -499,6 +499,11 @@ assert canvas in ex.widget.children, "the canvas widget is in the box"
 assert canvas.header_visible is False and canvas.resizable is False
 assert ex._blit.full_draws == 1 and ex._blit.blits == 0   # a draw_idle request
 canvas.draw()                                             # the front end's draw
+requests = []
+canvas.draw_idle = lambda *a, **k: requests.append(1)
+canvas.draw()
+assert not requests, f"a draw requested {len(requests)} more draws (draw -> draw_idle loop)"
+assert not ex.figure.stale, "drawn: pyplot's post-execute draw_all must not redraw it"
 ex.controls["zeta"].value = 0.5
 assert ex._blit.blits == 1, "a slider move blits"
 x, _ = response.spring_mass_damper_response(0.5, 1.0, ex.state.t)
