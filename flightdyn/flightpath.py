@@ -54,6 +54,7 @@ Compute only (no matplotlib); plots are in :mod:`flightdyn.plot_flightpath`.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -365,8 +366,8 @@ def flight_path(plant, x0, t, amplitude: float = 1.0, *, state: str | None = Non
     # stability of the plant itself (the kinematic states only add neutral roots)
     meta = simulate(plant, tt[:1], x)
     n = plant.n
-    resp = Response(readonly(tt), readonly(Z[:, :n]), plant.states, plant.state_units, U,
-                    plant.inputs, meta.stable, meta.unstable_modes, meta.message)
+    # the plant's own Response (names, units, u0, stability) with the whole time history
+    resp = dataclasses.replace(meta, t=readonly(tt), x=readonly(Z[:, :n]), u=U)
     d = _dimensional(plant)
     u0 = float(plant.u0)
 

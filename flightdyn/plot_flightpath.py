@@ -254,15 +254,15 @@ class _PathPlot(_Plot):
         for p, k in zip(self.symbol_patches, idx):
             p.set_xy(_symbol_xy(self.outline, along[k], off[k], angle[k], self.size, E))
             p.set_visible(True)
-        # limits from the data (path, symbols, marker) with margins; the aspect E then
-        # widens one of them to fill the axes (adjustable='datalim')
-        ax.relim()
+        if self.marker is not None:
+            self.set_time(0)  # on this path before the limits are taken
+        # limits from the visible data (path, symbols, marker) with margins; the aspect E
+        # then widens one of them to fill the axes (adjustable='datalim')
+        ax.relim(visible_only=True)
         ax.autoscale_view()
         ax.set_aspect(E, adjustable="datalim")
         ax.set_ylabel(self._ylabel(E))
         self.stale_static = True
-        if self.marker is not None:
-            self.set_time(0)
         return self
 
     def set_time(self, k: int):

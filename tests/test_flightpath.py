@@ -309,6 +309,18 @@ def test_mode_initial_condition_and_amplitude(fc2):
     np.testing.assert_allclose(fp4.beta, fp3.beta, rtol=1e-12, atol=1e-15)
 
 
+def test_response_holds_the_plant_states(fc2):
+    """fp.response is the plant's own response: it converts like fd.simulate's."""
+    lon = fd.longitudinal(fc2)
+    t = np.linspace(0.0, 30.0, 61)
+    x0 = fd.mode_initial_condition(lon, "short period")
+    fp = fd.flight_path(lon, x0, t)
+    ref = fd.simulate(lon, t, x0)
+    np.testing.assert_allclose(fp.response.x, ref.x, rtol=1e-9, atol=1e-12 * np.abs(ref.x).max())
+    np.testing.assert_allclose(fp.response.state("alpha"), fp.alpha, rtol=1e-12)
+    assert fp.response.states == lon.states and fp.response.message == ref.message
+
+
 def test_flight_path_plant_rows(fc2):
     """The appended rows, by hand: h' = u0 theta - w becomes u0 (theta - alpha) scaled."""
     lon_s = fd.longitudinal(fc2).scaled()

@@ -122,6 +122,7 @@ def test_update_in_place_keeps_artists(paths):
     plot = pf.plot_vertical_path(paths["phugoid"], marker=True)
     line, patches, marker = plot.line, list(plot.symbol_patches), plot.marker
     fp = paths["short period"]
+    plot.set_time(300)  # the marker far along the phugoid, at about 25,000 ft
     plot.stale_static = False
     assert plot.update(fp) is plot
     assert plot.line is line and plot.symbol_patches[:len(patches)] == patches
@@ -129,6 +130,11 @@ def test_update_in_place_keeps_artists(paths):
     np.testing.assert_array_equal(plot.line.get_ydata(), fp.h)
     for i, k in enumerate(plot.sample_indices):
         assert plot.symbol_angle(i) == pytest.approx(fp.theta[k], abs=1e-12)
+    # the limits follow the new, much smaller path (old symbols do not hold them open)
+    plot.figure.canvas.draw()
+    lo, hi = plot.ax.get_xlim()
+    assert hi - lo < 3.0 * np.ptp(fp.along)
+    assert lo < fp.along[0] and fp.along[-1] < hi
     plot.update(exaggeration=3.0)
     assert plot.exaggeration == 3.0 and plot.ax.get_aspect() == 3.0
     assert "\u00d73" in plot.ax.get_ylabel()
