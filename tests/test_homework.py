@@ -199,6 +199,57 @@ def test_every_check_rejects_a_wrong_answer(path, master_runs):
     assert weak == [], "a check accepted a wrong answer (False) or crashed (message)"
 
 
+def run_check_with(path, check_marker: str, injected: str):
+    """Run a master (stubs skipped) up to the check cell whose source contains
+    ``check_marker``, run ``injected`` (a student's answers), then that check.
+
+    Returns None if the check passed, else the exception name and message."""
+    nb = read(path)
+    client = NotebookClient(nb, timeout=300, kernel_name="python3",
+                            resources={"metadata": {"path": str(path.parent)}})
+    with client.setup_kernel(env=kernel_env()):
+        for i, cell in enumerate(nb.cells):
+            if cell.cell_type != "code" or mh.SKIP in mh.tags(cell):
+                continue
+            if mh.CHECK in mh.tags(cell) and check_marker in cell.source:
+                client.execute_cell(new_code_cell(injected), i)
+                try:
+                    client.execute_cell(cell, i)
+                except CellExecutionError as exc:
+                    return f"{exc.ename}: {exc.evalue}"
+                return None
+            client.execute_cell(cell, i)
+    raise AssertionError(f"{path.name}: no check cell with {check_marker!r}")
+
+
+def _master(stem):
+    return next(p for p in MASTERS if p.stem == stem)
+
+
+def test_hw1_check7_needs_flightdyn():
+    """Copying x_hand into the three flightdyn answers (and the student's own a for
+    flightdyn's coefficients) no longer passes CHECK 7; the model answer does."""
+    copied = ("x_free = x_modal = x_closed = x_hand\n"
+              "a_fd = a\n"
+              "max_diff = 0.0\n")
+    result = run_check_with(_master("hw1_spring_mass_damper"), "# CHECK 7", copied)
+    assert result is not None and result.startswith("AssertionError: a_fd")
+
+
+def test_hw2_accepts_rounded_constants():
+    """Right answers computed with g = 32.2 and the table's C_L = 0.680 pass CHECK 3;
+    at the old rtol of 1e-4 they failed (wn_lan is 0.08 % high)."""
+    rounded = ("wn_ph = np.sqrt(-32.2 * d.Z_u / d.u0)\n"
+               "zeta_ph = -d.X_u / (2 * wn_ph)\n"
+               "wn_lan = np.sqrt(2) * 32.2 / d.u0\n"
+               "zeta_lan = fc['CD'] / (np.sqrt(2) * 0.680)\n")
+    path = _master("hw2_longitudinal_approximations")
+    assert run_check_with(path, "# CHECK 3", rounded) is None
+    strict = rounded + "check = functools.partial(check, rtol=1e-4)\n"
+    result = run_check_with(path, "# CHECK 3", "import functools\n" + strict)
+    assert result is not None and "wn_ph" in result
+
+
 # -- the student versions ------------------------------------------------------
 
 @pytest.mark.parametrize("path", MASTERS, ids=IDS)
