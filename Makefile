@@ -28,7 +28,7 @@ PYTEST := -m pytest -p no:cacheprovider -rs
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --ignore=notebooks/homework/build
 
 .PHONY: setup lab test unit nbval browser install-test cli lint homework notebooks bench clean \
-        $(addprefix test-,newest oldest)
+        $(foreach s,newest oldest,test-$(s) unit-$(s) browser-$(s) install-$(s) cli-$(s))
 
 # -- environments ---------------------------------------------------------------------------
 # <venv>/.lab: runtime + JupyterLab (make lab); <venv>/.test: + the test tools (make test).
@@ -58,6 +58,7 @@ lab: $(VENV)/.lab
 # -- tests ----------------------------------------------------------------------------------
 # Per stack: unit tests + nbval in one pytest run, the browser test, the wheel installed
 # outside the repository, the command line. Lint once (one ruff version in both stacks).
+# `make -k test` (as CI runs it) goes on after a failing part and reports every failure.
 test: lint $(addprefix test-,$(STACKS))
 	@echo "make test: passed on stack(s): $(STACKS)"
 
@@ -65,35 +66,39 @@ lint: $(VENV)/.test
 	$(VENV)/bin/ruff check flightdyn tests benchmarks tools
 
 define test_rule
-test-$(1): $(venv_$(1))/.test
+test-$(1): unit-$(1) browser-$(1) install-$(1) cli-$(1)
+
+unit-$(1): $(venv_$(1))/.test
 	@echo "== stack $(1): $$$$($(venv_$(1))/bin/python -c 'import sys, numpy, scipy, matplotlib, ipympl, ipywidgets, jupyterlab; print(sys.version.split()[0], *(m.__name__ + " " + m.__version__ for m in (numpy, scipy, matplotlib, ipympl, ipywidgets, jupyterlab)))')"
 	mkdir -p $(ARTIFACTS)/$(1)
 	$(venv_$(1))/bin/python $(PYTEST) tests notebooks --ignore=tests/browser $(NBVAL) \
 	    --junitxml=$(ARTIFACTS)/$(1)/unit-nbval.xml
+
+browser-$(1): $(venv_$(1))/.test
+	mkdir -p $(ARTIFACTS)/$(1)
 	$(venv_$(1))/bin/python $(PYTEST) tests/browser $(BROWSER_FLAG) \
 	    --junitxml=$(ARTIFACTS)/$(1)/browser.xml
+
+install-$(1): $(venv_$(1))/.test
+	mkdir -p $(ARTIFACTS)/$(1)
 	FLIGHTDYN_INSTALL_TEST=constraints/$(1).txt $(venv_$(1))/bin/python $(PYTEST) \
 	    tests/test_install.py --junitxml=$(ARTIFACTS)/$(1)/install.xml
-	mkdir -p $(ARTIFACTS) && cd $(ARTIFACTS) && $(CURDIR)/$(venv_$(1))/bin/python -m flightdyn modes b747 --condition 2 --axis lateral
+
+cli-$(1): $(venv_$(1))/.lab
+	mkdir -p $(ARTIFACTS) && cd $(ARTIFACTS) && \
+	    $(CURDIR)/$(venv_$(1))/bin/python -m flightdyn modes b747 --condition 2 --axis lateral
 endef
 $(eval $(call test_rule,newest))
 $(eval $(call test_rule,oldest))
 
-# the parts one at a time (newest stack)
-unit: $(VENV)/.test
-	$(PY) $(PYTEST) tests --ignore=tests/browser
+# the parts one at a time, on the newest stack (unit-oldest, browser-oldest, ... for the other)
+unit: unit-newest
+browser: browser-newest
+install-test: install-newest
+cli: cli-newest
 
 nbval: $(VENV)/.test
 	$(PY) $(PYTEST) notebooks $(NBVAL)
-
-browser: $(VENV)/.test
-	$(PY) $(PYTEST) tests/browser $(BROWSER_FLAG)
-
-install-test: $(VENV)/.test
-	FLIGHTDYN_INSTALL_TEST=constraints/newest.txt $(PY) $(PYTEST) tests/test_install.py
-
-cli: $(VENV)/.lab
-	mkdir -p $(ARTIFACTS) && cd $(ARTIFACTS) && $(CURDIR)/$(PY) -m flightdyn modes b747 --condition 2 --axis lateral
 
 # -- instructor's extras --------------------------------------------------------------------
 notebooks: $(VENV)/.test
