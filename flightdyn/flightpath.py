@@ -332,9 +332,10 @@ def flight_path(plant, x0, t, amplitude: float = 1.0, *, state: str | None = Non
         the phugoid of ``lon.scaled()``, 1 ft/s of u for that of ``lon``), or, with
         ``state``, the amplitude of that state in the mode.
     state : str, optional
-        With a mode: the state whose modal amplitude |v_state| is ``amplitude``,
-        e.g. ``state='alpha', amplitude=0.01`` for 0.01 rad of angle of attack
-        ('w'/'alpha', 'v'/'beta', 'u'/'u/u0' name the same state).
+        With a mode: the state whose modal amplitude |v_state| is ``amplitude``, in
+        that state's own units, e.g. ``state='alpha', amplitude=0.01`` for 0.01 rad of
+        angle of attack on either plant, ``state='w', amplitude=2.8`` for 2.8 ft/s
+        (names converted by ``fd.state_conversion``: alpha = w/u0, beta = v/u0).
     inputs : dict or array_like (N, m), optional
         Control inputs as for ``fd.forced_response``: {name: (N,) array}, e.g.
         ``{'delta_e': fd.step_input(t, -0.01)}`` [rad] or

@@ -185,6 +185,7 @@ class _PathPlot(_Plot):
     """A path in a plane (along-track distance against an offset) with symbols."""
 
     outline: np.ndarray
+    axis: str
     offset_name: str
     angle_name: str
     invert: bool = False
@@ -230,6 +231,8 @@ class _PathPlot(_Plot):
     def update(self, fp=None, exaggeration=None):
         """Draw a new path (or the same one at a new exaggeration) on the same artists."""
         fp = self.fp if fp is None else _check_path(fp)
+        if fp.axis != self.axis:
+            raise InputError(f"fp: this view shows a {self.axis} path, got a {fp.axis} one")
         if exaggeration is None:
             exaggeration = self._fixed_e
         else:
@@ -300,6 +303,7 @@ class VerticalPathPlot(_PathPlot):
     """
 
     outline = SIDE_VIEW
+    axis = "longitudinal"
     offset_name = "h"
     angle_name = "theta"
 
@@ -315,6 +319,7 @@ class GroundTrackPlot(_PathPlot):
     """
 
     outline = TOP_VIEW
+    axis = "lateral"
     offset_name = "y"
     angle_name = "psi"
     invert = True

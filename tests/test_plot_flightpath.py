@@ -209,6 +209,10 @@ def test_bad_input(paths, fc2):
         pf.plot_ground_track(paths["phugoid"])
     with pytest.raises(InputError, match="exaggeration"):
         pf.plot_vertical_path(paths["phugoid"], exaggeration=-2)
+    with pytest.raises(InputError, match="longitudinal path, got a lateral"):
+        pf.plot_vertical_path(paths["phugoid"]).update(paths["spiral"])
+    with pytest.raises(InputError, match="exaggeration"):
+        pf.plot_ground_track(paths["spiral"]).update(exaggeration=np.nan)
     with pytest.raises(InputError, match="symbols"):
         pf.plot_vertical_path(paths["phugoid"], symbols=-1)
     with pytest.raises(InputError, match="mode"):
