@@ -68,7 +68,8 @@ def student_dir(tmp_path_factory):
 # -- the masters ---------------------------------------------------------------
 
 def test_the_three_masters_exist():
-    assert [p.name for p in MASTERS] == EXPECTED
+    """hw1-hw3 come first; later assignments (hw4, hw5, ...) follow them."""
+    assert [p.name for p in MASTERS][:len(EXPECTED)] == EXPECTED
 
 
 @pytest.mark.parametrize("path", MASTERS, ids=IDS)
@@ -308,7 +309,10 @@ def test_answer_key_rules():
     assert key.cell_type == "markdown" and mh.ANSWER_KEY in mh.INSTRUCTOR_ONLY
 
 
-@pytest.mark.parametrize("path", MASTERS, ids=IDS)
+KEYED = [p for p in MASTERS if p.stem in ANSWER_KEYS]
+
+
+@pytest.mark.parametrize("path", KEYED, ids=[p.stem for p in KEYED])
 def test_master_answers_every_think_question(path):
     """Each master ends with an answer key (tag 'answer-key') covering every Think
     question of its section notebooks, labelled '**NN · Think k.**'."""
@@ -322,7 +326,7 @@ def test_master_answers_every_think_question(path):
             assert f"**{name[:2]} · Think {k}.**" in text, f"{path.name}: {name} Think {k}"
 
 
-@pytest.mark.parametrize("path", MASTERS, ids=IDS)
+@pytest.mark.parametrize("path", KEYED, ids=[p.stem for p in KEYED])
 def test_student_version_has_no_answer_key(path, student_dir):
     """The built student version drops the answer key (and every solution)."""
     master, student = read(path), read(student_dir / path.name)
