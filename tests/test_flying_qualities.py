@@ -345,3 +345,27 @@ def test_level_summary_of_the_five_conditions(ac):
     assert "3 (zeta_wn)" in rows["9"] and rows["9"].split()[-1] == "3"
     with pytest.raises(fd.InputError, match="ratings"):
         fd.format_level_summary([])
+
+
+def test_phi_beta_from_the_dutch_roll_eigenvector(ac):
+    # |phi/beta| of the Dutch-roll eigenvector of the scaled plant (beta, p, phi, r),
+    # computed here with numpy's eigenvectors
+    fc = ac.condition(2)
+    plant = fd.lateral(fc).scaled()
+    lam, vec = np.linalg.eig(plant.A)
+    k = int(np.argmax(lam.imag))  # the Dutch-roll root with Im > 0 (the only pair)
+    phi_beta = abs(vec[2, k]) / abs(vec[0, k])
+    fq = fd.flying_qualities(fc)
+    assert fq.phi_beta == pytest.approx(phi_beta, rel=1e-9)
+    # wn^2 |phi/beta| = 0.7477^2 * |phi/beta| is below 20 (rad/s)^2: Table VI's minimum holds
+    assert fq.criterion("dutch roll", "zeta_wn").bounds[0][0] == pytest.approx(0.10)
+
+
+def test_coupled_roll_spiral_rule(ac):
+    # condition 5 with C_n_r = -2: the roll and spiral roots couple into an oscillation; the
+    # documented rule rates both entries Level 3 while it is stable
+    fq = fd.flying_qualities(ac.condition(5).replace(Cn_r=-2.0))
+    rs = [m for m in fq.modes if m.name == "roll-spiral"]
+    assert rs and rs[0].stable
+    assert fq.levels["roll"] == fq.levels["spiral"] == 3
+    assert any("roll-spiral" in n for n in fq.notes)
