@@ -663,7 +663,7 @@ def _source_path(source, mode, t, amplitude, state) -> FlightPath:
 
 def animate_mode(source, mode=None, t=None, *, amplitude: float = 0.1, state=None,
                  frames: int = 40, interval: float = 100.0, exaggeration=None,
-                 figsize=None) -> FuncAnimation:
+                 figsize=None, dpi: float = 72.0) -> FuncAnimation:
     """A matplotlib animation of a mode's (or any flight path's) motion, in one line.
 
     ``fd.plotting.animate_mode(lon.scaled(), "phugoid")`` or
@@ -688,6 +688,8 @@ def animate_mode(source, mode=None, t=None, *, amplitude: float = 0.1, state=Non
     exaggeration : float, optional
         Height / cross-track exaggeration of the path view.
     figsize : (float, float), optional
+    dpi : float
+        Resolution of the frames [dots per inch] (72: about 75 kB a lateral frame as PNG).
 
     Returns
     -------
@@ -700,7 +702,11 @@ def animate_mode(source, mode=None, t=None, *, amplitude: float = 0.1, state=Non
     fp = _source_path(source, mode, t, amplitude, state)
     if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
         raise InputError(f"frames: expected a whole number >= 1, got {frames!r}")
+    dpi = float(dpi)
+    if not np.isfinite(dpi) or dpi <= 0:
+        raise InputError(f"dpi: expected a positive number, got {dpi!r}")
     plot = plot_mode_motion(fp, exaggeration=exaggeration, figsize=figsize)
+    plot.figure.set_dpi(dpi)
     samples = _sample_indices(fp.t.size, int(frames))
 
     def step(i):

@@ -192,7 +192,7 @@ def test_animate_mode_and_jshtml(fc2):
     html = pf.mode_animation_html(fd.flight_path(lat_s, "roll", np.linspace(0, 5, 26)),
                                   frames=3)
     assert html.count("data:image/png;base64") == 3 and "<script" in html
-    assert isinstance(anim.plot.figure, Figure)
+    assert isinstance(anim.plot.figure, Figure) and anim.plot.figure.dpi == 72.0
 
 
 def test_plotting_facade_reexports():
@@ -219,5 +219,7 @@ def test_bad_input(paths, fc2):
         pf.animate_mode(fd.lateral(fc2))
     with pytest.raises(InputError, match="frames"):
         pf.animate_mode(paths["spiral"], frames=0)
+    with pytest.raises(InputError, match="dpi"):
+        pf.animate_mode(paths["spiral"], dpi=0)
     with pytest.raises(InputError, match="source"):
         pf.animate_mode("dutch roll")
