@@ -86,3 +86,69 @@ def test_nbval_catches_a_changed_number(tmp_path):
     assert changed.returncode == 1, changed.stdout[-2000:]
     assert "mismatch" in changed.stdout.lower()
     assert "-1.1500" in changed.stdout  # the changed table row is what nbval reports
+
+
+def _texts(name):
+    """(markdown text, printed text) of a section notebook."""
+    cells = _cells(ROOT / "notebooks" / name)
+    md = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+    out = "\n".join("".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/plain", ""))
+                    for c in cells if c["cell_type"] == "code" for o in c.get("outputs", []))
+    return md, out
+
+
+# Statements an instructor's reading found false (issue 13); none may come back.
+FALSE_STATEMENTS = [
+    ("04_root_loci.ipynb", "Below a small positive value"),
+    ("04_root_loci.ipynb", "more dihedral *improves* Dutch-roll\n   damping. Try it"),
+    ("05_boeing_747_conditions.ipynb", "is then negative, and the\nphugoid is no longer"),
+    ("03_lateral_modes.ipynb", "assumes $|\\lambda|^2 \\ll a_2|\\lambda|$"),
+    ("03_lateral_modes.ipynb", "weathercock stability increase the Dutch-roll damping;"),
+    ("02_longitudinal_modes.ipynb", "the same rounding of $u_0$ again"),
+    ("03_lateral_modes.ipynb", "by almost\nexactly 90°"),
+    ("05_boeing_747_conditions.ipynb", "L_p \\propto \\rho$)"),
+    ("05_boeing_747_conditions.ipynb", "grows with dynamic\npressure"),
+    ("05_boeing_747_conditions.ipynb", "corrects it without noticing"),
+    ("02_longitudinal_modes.ipynb", "correct it long before it grows"),
+    ("01_spring_mass_damper.ipynb", "ζ = 0.7 and ζ = 2\n   in Fig. 5.2"),
+    ("03_lateral_modes.ipynb", "Dutch-roll frequency about 15 % low"),
+]
+
+
+@pytest.mark.parametrize("name, phrase", FALSE_STATEMENTS, ids=[f"{n[:2]}-{k}" for k, (n, _)
+                                                                in enumerate(FALSE_STATEMENTS)])
+def test_false_statement_is_gone(name, phrase):
+    md, _ = _texts(name)
+    assert phrase not in md
+
+
+# Each corrected claim (text) with the printed number that backs it (nbval pins the print).
+BACKED_CLAIMS = [
+    ("04_root_loci.ipynb", "Below $C_{n_\\beta} \\approx -0.032$", "Cn_beta = -0.03205"),
+    ("04_root_loci.ipynb", "ζ = 0.264 → 0.196 → 0.145",
+     " -0.400                          0.1439               0.0988      0.1452"),
+    ("04_root_loci.ipynb", "(0.1059 → 0.1427 s⁻¹)", "0.1427"),
+    ("05_boeing_747_conditions.ipynb", "A negative $M_u$ is **not sufficient**",
+     "-9.148e-05         two real roots"),
+    ("05_boeing_747_conditions.ipynb", "(+106 %, +291 %, +249 %)", "290.8"),
+    ("05_boeing_747_conditions.ipynb", "proportional to $\\rho u_0$", "0.4548"),
+    ("05_boeing_747_conditions.ipynb", "doubles in 151 s", "151.386"),
+    ("03_lateral_modes.ipynb", "$b/r = 0.128$", "b/r = 0.128   c/r^2 = 0.308"),
+    ("03_lateral_modes.ipynb", "96.19°", "phi lags p by 96.19 deg"),
+    ("03_lateral_modes.ipynb", "17.1 %\nlow, and here 17.5 %", "wn -17.1 %"),
+    ("02_longitudinal_modes.ipynb", "**not reproducible from their own tables**",
+     "-7.6710 ft/s, -0.4378 1/s"),
+    ("02_longitudinal_modes.ipynb", "the frequency is 1.7 % high", "wn +1.7 %, zeta -2.2 %"),
+    ("02_longitudinal_modes.ipynb", "$|u/u_0| = 0.0791$", "|v| = 0.0791"),
+    ("02_longitudinal_modes.ipynb", "changes only $C_{m_\\alpha}$", "['Cm_alpha']"),
+    ("02_longitudinal_modes.ipynb", "scale freely", "0.02 x this response: True"),
+    ("01_spring_mass_damper.ipynb", "never zero in its own case", "det = +1.0000"),
+]
+
+
+@pytest.mark.parametrize("name, claim, printed", BACKED_CLAIMS,
+                         ids=[f"{n[:2]}-{k}" for k, (n, _, _) in enumerate(BACKED_CLAIMS)])
+def test_corrected_claim_is_backed_by_a_printed_number(name, claim, printed):
+    md, out = _texts(name)
+    assert claim in md
+    assert printed in out
