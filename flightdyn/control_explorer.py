@@ -74,6 +74,14 @@ def _condition(ac: Aircraft, condition) -> FlightCondition:
     return ac.condition(str(condition))
 
 
+def _condition_dropdown(ac: Aircraft, fc: FlightCondition):
+    """The condition dropdown of the other explorers: '9: h = 40,000 ft, M = 0.8'."""
+    import ipywidgets as W
+
+    options = [(f"{c.number}: h = {c.altitude:,.0f} ft, M = {c.mach:.3g}", c.number) for c in ac]
+    return W.Dropdown(options=options, value=fc.number, description="condition")
+
+
 def _number_in(value, lo, hi, name, unit) -> float:
     from ._checks import number
 
@@ -157,8 +165,7 @@ class InputExplorer(Explorer):
         amplitude = _number_in(amplitude, *_AMPLITUDE, "amplitude", "deg")
         duration = _number_in(duration, *_DURATION, "duration", "s")
         super().__init__((10.6, 6.6), backend=backend)
-        self.add_control("condition", W.Dropdown(
-            options=list(self.aircraft.conditions), value=fc.number, description="condition"))
+        self.add_control("condition", _condition_dropdown(self.aircraft, fc))
         self.add_control("input", W.ToggleButtons(
             options=[(_INPUT_TEXT[k], k) for k in INPUTS], value=input, description="input"))
         self.add_control("shape", W.ToggleButtons(options=list(SHAPES), value=shape,
@@ -375,8 +382,7 @@ class YawDamperExplorer(Explorer):
         self.add_control("washout", W.Dropdown(
             options=[("none", 0.0)] + [(f"{w:g} s", w) for w in WASHOUTS[1:]],
             value=float(washout), description="washout τ"))
-        self.add_control("condition", W.Dropdown(
-            options=list(self.aircraft.conditions), value=fc.number, description="condition"))
+        self.add_control("condition", _condition_dropdown(self.aircraft, fc))
         c = self.controls
         self.start([[c["gain"]], [c["washout"], c["condition"]]])
 
