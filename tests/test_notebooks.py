@@ -25,7 +25,8 @@ def _cells(path):
 
 
 def test_five_section_notebooks_exist():
-    names = [p.name for p in NOTEBOOKS]
+    """Notebooks 01-05 (Sections 5.1-5.4) come first; later ones (06, 07, ...) follow."""
+    names = [p.name for p in NOTEBOOKS][:5]
     assert names == [
         "01_spring_mass_damper.ipynb",
         "02_longitudinal_modes.ipynb",
