@@ -1177,7 +1177,10 @@ def _margin_root(brentq, rate, mode, pa, pb, fa, fb):
         except InputError:
             continue
         if math.isfinite(ma) and math.isfinite(mb) and ma * mb < 0:
-            return ca.quantity, brentq(margin, pa, pb, xtol=_XTOL,
-                                       rtol=4 * np.finfo(float).eps)
+            try:
+                return ca.quantity, brentq(margin, pa, pb, xtol=_XTOL,
+                                           rtol=4 * np.finfo(float).eps)
+            except (InputError, ValueError):  # the criterion vanished inside the bracket
+                return ca.quantity, None
         return ca.quantity, None
     return "", None

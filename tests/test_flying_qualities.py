@@ -369,3 +369,20 @@ def test_coupled_roll_spiral_rule(ac):
     assert rs and rs[0].stable
     assert fq.levels["roll"] == fq.levels["spiral"] == 3
     assert any("roll-spiral" in n for n in fq.notes)
+
+
+def test_level_boundaries_through_a_change_of_mode_character(ac):
+    # C_n_r from -0.278 to -3 at condition 5 couples roll and spiral (a roll-spiral pair):
+    # the criteria change, the boundaries are still found (step refinement) in sweep order
+    fc = ac.condition(5)
+    bounds = fd.level_boundaries(fc, "Cn_r", (fc["Cn_r"], -3.0))
+    values = [b.value for b in bounds]
+    assert values == sorted(values, reverse=True)
+    for b in bounds:  # the level on either side, just off the refined value (sweep order)
+        before = fd.flying_qualities(fc.replace(Cn_r=b.value + 1e-7)).levels[b.mode]
+        after = fd.flying_qualities(fc.replace(Cn_r=b.value - 1e-7)).levels[b.mode]
+        assert (before, after) == (b.from_level, b.to_level), b
+    # the yaw damping that makes the Dutch roll Level 1 (notebook 06: -0.5387)
+    (dr,) = [b for b in bounds if b.mode == "dutch roll" and b.to_level == 1]
+    fq = fd.flying_qualities(fc.replace(Cn_r=dr.value))
+    assert fq.criterion("dutch roll", "zeta_wn").value == pytest.approx(0.15, abs=1e-8)
