@@ -53,6 +53,7 @@ Writing a new explorer (the contract of :class:`Explorer`): see its docstring.
 from __future__ import annotations
 
 import abc
+import asyncio
 import html
 import io
 import math
@@ -94,6 +95,7 @@ __all__ = [
     "active_backend",
     "exact_values",
     "exact_options",
+    "value_label",
     "exact_slider",
     "memo",
 ]
@@ -109,6 +111,14 @@ LOCUS_PARAMETERS = {
     "Cl_beta": ("lateral", CL_BETA_RANGE, (-0.80, 0.10)),
     "Cn_beta": ("lateral", CN_BETA_RANGE, (-0.20, 0.90)),
 }
+#: Cell padding of the mode table in the explorer (a widget's HTML gets none of the
+#: notebook's table styles: the headers ran together, "t_half [s]t_double [s]N_half").
+TABLE_STYLE = ("<style>.flightdyn-mode-table table.flightdyn-modes td,"
+               ".flightdyn-mode-table table.flightdyn-modes th{padding:1px 0.9em;"
+               "text-align:right;white-space:nowrap}"
+               ".flightdyn-mode-table table.flightdyn-modes td:first-child,"
+               ".flightdyn-mode-table table.flightdyn-modes th:first-child"
+               "{text-align:left;padding-left:0}</style>")
 _N_SHORT = 401
 _N_LONG = 601
 _SHORT_WINDOWS = (5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 60.0)
@@ -137,14 +147,17 @@ def exact_values(lo: float, hi: float, decimals: int = 3, extra=()) -> tuple[flo
     return tuple(sorted(values))
 
 
+def value_label(v: float, fmt: str = ".3f") -> str:
+    """A control value as its slider shows it: ``format(v, fmt)``, or 5 significant digits
+    for a value the format would round (a condition's own 0.22105). Status lines use it
+    too, so they name exactly the value the readout shows."""
+    label = format(v, fmt)
+    return label if float(label) == v else f"{v:.5g}"
+
+
 def exact_options(values, fmt: str = ".3f") -> list[tuple[str, float]]:
-    """(label, value) pairs for a selection slider: ``format(v, fmt)``, or 5 significant
-    digits for a value the format would round (a condition's own 0.22105)."""
-    out = []
-    for v in values:
-        label = format(v, fmt)
-        out.append((label if float(label) == v else f"{v:.5g}", v))
-    return out
+    """(label, value) pairs for a selection slider (labels by :func:`value_label`)."""
+    return [(value_label(v, fmt), v) for v in values]
 
 
 def exact_slider(description: str, values, value, fmt: str = ".3f", width: str | None = None,
@@ -211,8 +224,10 @@ def _make_figure(figsize, backend: str):
         # (BlitManager also marks the figure drawn, for pyplot's post-execute draw_all).
         fig.stale_callback = None
         canvas = fig.canvas
+        # no toolbar: on the left it covered the first axes' tick labels, and it costs
+        # width a laptop does not have (the explorers are driven by their controls)
         canvas.header_visible = canvas.footer_visible = canvas.resizable = False
-        canvas.toolbar_position = "left"
+        canvas.toolbar_visible = False
         return fig, canvas, backend
     if backend != "image":
         raise InputError(f"backend: expected 'auto', 'ipympl' or 'image', got {backend!r}")
@@ -265,11 +280,10 @@ class Explorer(abc.ABC):
     1. ``__init__``: check the arguments (``InputError``), call
        ``super().__init__(figsize, backend=backend)``, declare the controls with
        :meth:`add_control` (``exact_slider`` for numbers, ``Dropdown``/``ToggleButtons``
-       for choices; a control's ``.value`` must be exactly what ``compute`` uses), then
-       call ``self.start(rows)`` with the rows of controls (lists of widgets, each row an
-       ``HBox``) and optional ``extra`` widgets shown under the figure.
-    2. ``params(self)``: the current control values as a small frozen dataclass (or any
-       value ``compute`` accepts). Default: ``{name: widget.value}``.
+       for choices: ``.value`` is exactly what ``compute`` uses), then ``self.start(rows,
+       extra=())``: rows of controls (each an ``HBox``), extra widgets under the figure.
+    2. ``params(self)``: the control values as a small frozen dataclass (default
+       ``{name: widget.value}``).
     3. ``compute(params) -> State`` (a ``@staticmethod``): physics only, no widgets, no
        matplotlib; returns a frozen dataclass derived from :class:`ExplorerState`.
        Expensive per-condition parts go through :func:`memo`. Tested directly.
@@ -282,47 +296,34 @@ class Explorer(abc.ABC):
        (a condition's slider range and nominal value). Their own changes are not
        handled separately: one update, a full redraw, follows.
 
-    The base class observes every control; a change runs :meth:`update` (under a lock:
-    one update at a time), which computes, draws the artists and redraws by blitting
-    (a full redraw when limits or static artists changed). An ``InputError`` from
-    ``compute`` is shown in the status line and kept in ``last_error``.
-
-    Attributes
-    ----------
-    controls : dict
-        Control name -> ipywidgets widget.
-    figure : matplotlib.figure.Figure
-    widget : ipywidgets.VBox
-        The displayable box (CSS class ``flightdyn-explorer``).
-    state : ExplorerState
-        What the last update computed.
-    backend : str
-        'ipympl' or 'image'.
-    timings : dict
-        Seconds spent by the last update: 'compute', 'apply', 'draw'.
-    last_error : str or None
+    The base observes every control; a change runs :meth:`update` (under a lock), in
+    the kernel once the queued messages are handled (a drag costs one update), which
+    computes, draws the artists and blits (a full redraw when limits or static artists
+    changed). Reading ``state``/``summary()``/``mode_table_text`` runs a pending update
+    (``flush()``). An ``InputError`` from ``compute`` goes to the status line and
+    ``last_error``. Also: ``controls`` (name -> widget), ``figure``, ``widget`` (the box,
+    CSS class ``flightdyn-explorer``), ``backend`` ('ipympl' or 'image'), ``timings``
+    (s: 'compute', 'apply', 'draw'), ``updates``.
     """
 
     title = "explorer"
 
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
-
         self.figure, self._view, self.backend = _make_figure(figsize, backend)
         self.controls: dict = {}
         self.plots: list = []
-        self.state: ExplorerState | None = None
-        self.timings = {"compute": 0.0, "apply": 0.0, "draw": 0.0}
+        self._state: ExplorerState | None = None
+        self._pending: bool | None = None  # None: nothing to do; else: full redraw?
+        self._scheduled = False
+        self.timings, self.updates = {"compute": 0.0, "apply": 0.0, "draw": 0.0}, 0
         self.last_error: str | None = None
-        self.updates = 0
         self._lock = threading.RLock()
         self._quiet = False
         self._blit = None
         self.widget = None
-        self.status = W.HTML(value="")
-        self.status.add_class("flightdyn-status")
-        self.mode_table = W.HTML(value="")
-        self.mode_table.add_class("flightdyn-mode-table")
+        self.status = W.HTML(value="", _dom_classes=["flightdyn-status"])
+        self.mode_table = W.HTML(value="", _dom_classes=["flightdyn-mode-table"])
 
     def add_control(self, name: str, widget):
         """Declare a control (CSS class ``flightdyn-control-<name>``); returns it."""
@@ -333,7 +334,6 @@ class Explorer(abc.ABC):
     def start(self, rows, extra=()) -> None:
         """Build the plots and the box, observe the controls, draw once."""
         import ipywidgets as W
-
         state = self.compute(self.params())
         self.plots = list(self.build(self.figure, state))
         animated = [a for p in self.plots for a in p.animated]
@@ -370,6 +370,9 @@ class Explorer(abc.ABC):
 
     # -- the wiring
     def _on_change(self, change) -> None:
+        """Reset linked controls now; update now, or in a running event loop (the kernel)
+        once the queued messages are handled (the ipywidgets docs' debouncing recipe,
+        no delay): a drag queues a value per mouse step, only the latest is computed."""
         if self._quiet:
             return
         name = next(n for n, w in self.controls.items() if w is change["owner"])
@@ -383,7 +386,28 @@ class Explorer(abc.ABC):
                     w.value = value
             finally:
                 self._quiet = False
-            self.update(full=bool(resets))
+            self._pending = bool(self._pending) or bool(resets)
+            try:
+                loop = asyncio.get_running_loop()
+            except RuntimeError:  # no event loop (tests, scripts): update now
+                return self.flush()
+            if not self._scheduled:
+                self._scheduled = True
+                loop.call_soon(self.flush)
+
+    def flush(self) -> None:
+        """Run the update a control change left pending (reading any output does)."""
+        with self._lock:
+            self._scheduled = False
+            if self._pending is not None:
+                full, self._pending = self._pending, None
+                self.update(full)
+
+    @property
+    def state(self) -> ExplorerState:
+        """What the last update computed (after a pending update has run)."""
+        self.flush()
+        return self._state
 
     def update(self, full: bool = False) -> None:
         """Recompute for the current control values and redraw the same artists."""
@@ -400,9 +424,9 @@ class Explorer(abc.ABC):
     def _show(self, state, full: bool, t0: float) -> None:
         t1 = time.perf_counter()
         self.last_error = None
-        self.state = state
+        self._state = state
         self.draw(state)
-        self.mode_table.value = state.mode_table_html
+        self.mode_table.value = TABLE_STYLE + state.mode_table_html
         self.status.value = state.status_html
         t2 = time.perf_counter()
         self.redraw(full)
@@ -410,10 +434,7 @@ class Explorer(abc.ABC):
         self.updates += 1
 
     def redraw(self, full: bool = False) -> str:
-        """Blit the changed artists, or a full redraw if limits/static artists changed.
-
-        Returns 'blit' or 'full' ('full' on ipympl is a ``draw_idle`` request).
-        """
+        """Blit, or redraw all if limits/static artists changed: 'blit' or 'full'."""
         full = full or any(p.stale_static for p in self.plots)
         for p in self.plots:
             p.stale_static = False
@@ -426,28 +447,25 @@ class Explorer(abc.ABC):
     # -- outputs
     @property
     def mode_table_text(self) -> str:
-        """The current mode table as fixed-decimal text (:func:`format_mode_table`)."""
+        """The mode table as fixed-decimal text (:func:`format_mode_table`)."""
         return self.state.mode_table_text
 
     def summary(self) -> str:
-        """Plain text: what the figure shows now (parameters, eigenvalues, status)."""
+        """Plain text: what the figure shows (parameters, eigenvalues, status)."""
         return self.state.summary
 
     def close(self) -> None:
         """Close the widgets and release the figure."""
         self._blit.disconnect()
-        for w in [*self.controls.values(), self.status, self.mode_table, self._view]:
+        for w in [*self.controls.values(), *self.widget.children, self._view, self.widget]:
             w.close()
-        for child in self.widget.children:
-            child.close()
-        self.widget.close()
         if self.backend == "ipympl":
             import matplotlib.pyplot as plt
 
             plt.close(self.figure)
 
     def __repr__(self) -> str:
-        head = self.state.headline if self.state is not None else self.title
+        head = self._state.headline if self._state is not None else self.title
         return f"<{type(self).__name__}: {head}>"
 
     def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
@@ -617,7 +635,7 @@ class SpringMassDamperExplorer(Explorer):
         if perturbation not in ("displacement", "velocity"):
             raise InputError(f"perturbation: expected 'displacement' or 'velocity', "
                              f"got {perturbation!r}")
-        super().__init__((10.0, 4.2), backend=backend)
+        super().__init__((9.0, 3.9), backend=backend)
         self.add_control("zeta", exact_slider("ζ", exact_values(*self.ZETA, 2, [zeta]), zeta,
                                               ".2f"))
         wn_values = sorted({k / 20 for k in range(2, 101)} | {wn})  # steps of 0.05
@@ -654,7 +672,8 @@ class SpringMassDamperExplorer(Explorer):
             params=params, t=t, x=np.column_stack([x, xd]), roots=roots, case=case, modes=ms,
             headline=headline, summary=summary, mode_table_text=format_mode_table(ms),
             mode_table_html=mode_table_html(ms),
-            status_html=f"<b>ζ = {zeta:.2f}, ω_n = {wn:.2f} rad/s: {html.escape(case)}</b>"
+            status_html=f"<b>ζ = {value_label(zeta, '.2f')}, ω_n = {value_label(wn, '.2f')}"
+                        f" rad/s: {html.escape(case)}</b>"
                         f" — roots: {html.escape(roots_text)} 1/s")
 
     def build(self, fig, s):
@@ -763,7 +782,7 @@ class LongitudinalExplorer(_AircraftExplorer):
 
     def __init__(self, aircraft="b747", condition=2, static_margin=None, *,
                  backend: str = "auto"):
-        super().__init__((10.4, 6.9), backend=backend)
+        super().__init__((9.2, 6.4), backend=backend)
         fc = self._setup_aircraft(aircraft, condition)
         sm = fc.static_margin if static_margin is None else static_margin
         sm = _in_range(sm, *_sm_range(fc), "static_margin", "fraction of the mean chord")
@@ -813,7 +832,7 @@ class LongitudinalExplorer(_AircraftExplorer):
             phasors=phs, roots=roots, names=names, status=status, locus=locus, critical=crit,
             headline=headline, summary=summary, mode_table_text=table,
             mode_table_html=mode_table_html(ms),
-            status_html=_status_html(f"static margin = {sm:.3f}", status))
+            status_html=_status_html(f"static margin = {value_label(sm)}", status))
 
     def build(self, fig, s):
         gs = fig.add_gridspec(2, 4, height_ratios=[1.0, 1.15],
@@ -972,7 +991,7 @@ class LateralExplorer(_AircraftExplorer):
 
     def __init__(self, aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *,
                  backend: str = "auto"):
-        super().__init__((10.4, 6.9), backend=backend)
+        super().__init__((9.2, 6.4), backend=backend)
         fc = self._setup_aircraft(aircraft, condition)
         ra, rb = _lat_ranges(fc)
         a = _in_range(fc["Cl_beta"] if Cl_beta is None else Cl_beta, *ra, "Cl_beta", "per rad")
@@ -1036,7 +1055,8 @@ class LateralExplorer(_AircraftExplorer):
             roots=roots, names=names, status=status, loci=loci_now, views=views,
             headline=f"{fc.label}, Cl_beta = {a:.4f}, Cn_beta = {b:.4f}", summary=summary,
             mode_table_text=table, mode_table_html=mode_table_html(ms),
-            status_html=_status_html(f"C_lβ = {a:.3f}, C_nβ = {b:.3f}", status))
+            status_html=_status_html(
+                f"C_lβ = {value_label(a)}, C_nβ = {value_label(b)}", status))
 
     def build(self, fig, s):
         gs = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.2], width_ratios=[0.8, 1.1, 1.1],
@@ -1162,7 +1182,7 @@ class RootLocusExplorer(_AircraftExplorer):
         if parameter not in LOCUS_PARAMETERS:
             raise InputError(f"parameter: expected one of {', '.join(LOCUS_PARAMETERS)}, "
                              f"got {parameter!r}")
-        super().__init__((10.4, 4.6), backend=backend)
+        super().__init__((9.2, 4.3), backend=backend)
         fc = self._setup_aircraft(aircraft, condition)
         default = LOCUS_PARAMETERS[parameter][1]
         start, stop = self._check_values(parameter, default if values is None else values)
@@ -1270,7 +1290,7 @@ class RootLocusExplorer(_AircraftExplorer):
             critical_html=f"<b>critical values</b> (numbered on the locus)<ol>{items}</ol>",
             headline=f"{fc.label}, {p} = {v:.4f}", summary=summary, mode_table_text=table,
             mode_table_html=mode_table_html(ms),
-            status_html=_status_html(f"{p} = {v:.4f}", status))
+            status_html=_status_html(f"{p} = {value_label(v)}", status))
 
     def build(self, fig, s):
         ax, zoom = fig.subplots(1, 2, width_ratios=[1.4, 1.0], gridspec_kw=_MARGINS["locus"])

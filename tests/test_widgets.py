@@ -292,7 +292,8 @@ def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
     assert lon_ex.phasor_plots[1].title.get_text().startswith("phugoid")
     assert lon_ex.mode_table_text != table_before
     assert lon_ex.mode_table_text == fd.format_mode_table(ms)
-    assert lon_ex.mode_table.value == fd.mode_table_html(ms)
+    assert lon_ex.mode_table.value == widgets.TABLE_STYLE + fd.mode_table_html(ms)
+    assert "padding" in widgets.TABLE_STYLE  # issue 12: cells padded
     assert "static margin = 0.0500" in lon_ex.summary()
     assert "static margin = 0.050" in lon_ex.status.value
     assert lon_ex.figure is fig and len(fig.axes) == n_axes
@@ -521,3 +522,26 @@ def test_ipympl_figure_is_made_the_documented_way():
     out = subprocess.run([sys.executable, "-c", IPYMPL_SCRIPT], capture_output=True,
                          text=True, env=env, timeout=120)
     assert out.returncode == 0 and out.stdout.strip().endswith("ok"), out.stderr[-2000:]
+
+
+def test_changes_in_a_running_event_loop_are_coalesced(smd):
+    """In the kernel (a running asyncio loop) a drag's queued values cost one update, of
+    the latest value; reading the state runs a pending update first (a cell that sets a
+    value and prints the summary sees the new value)."""
+    import asyncio
+
+    async def drag():
+        before = smd.updates
+        for z in (0.40, 0.41, 0.42, 0.43):
+            smd.controls["zeta"].value = z
+        assert smd.updates == before  # pending, not computed yet
+        await asyncio.sleep(0)  # the loop runs the scheduled update
+        assert smd.updates == before + 1 and smd._state.params.zeta == 0.43
+        smd.controls["zeta"].value = 0.5
+        assert "zeta = 0.50" in smd.summary()  # flushed by reading it
+        assert smd.updates == before + 2
+        await asyncio.sleep(0)
+        assert smd.updates == before + 2  # nothing left to do
+
+    asyncio.run(drag())
+    smd.controls["zeta"].value = 0.3

@@ -27,19 +27,55 @@ from browser_harness import (  # noqa: E402
     HARD_LIMIT_S,
     REPO,
     REPORT,
+    VIEWPORT,
     Report,
     chromium_executable,
 )
+
+# README screenshots are taken at device scale 2 (tick labels readable); timing runs at 1
+DEVICE_SCALE = 2 if os.environ.get("FLIGHTDYN_UPDATE_SCREENSHOTS", "") not in ("", "0") else 1
 from lab_server import LabServer, _alive  # noqa: E402
 
 # nbval (``make test`` passes --nbval over tests/) must not collect the probe notebook
 collect_ignore_glob = ["fixtures/*"]
 
 
+NOT_ASKED = (
+    "not asked for: the browser test runs only with --browser "
+    "(pytest tests/browser --browser); `pytest tests` leaves it out"
+)
+
+
+def pytest_addoption(parser):
+    # registered here: this conftest is an initial one for `pytest tests/browser --browser`
+    # (the Makefile's command); under `pytest tests` the option keeps its default (False)
+    try:
+        parser.addoption(
+            "--browser",
+            action="store_true",
+            default=False,
+            help="run the JupyterLab + Chromium browser test in tests/browser",
+        )
+    except ValueError:  # already registered by another conftest
+        pass
+
+
 def pytest_configure(config):
     config.addinivalue_line(
         "markers", "browser: drives JupyterLab in headless Chromium (needs /usr/bin/chromium)"
     )
+
+
+def pytest_collection_modifyitems(config, items):
+    """Without --browser every test in tests/browser is skipped, saying why (no browser,
+    no server is started)."""
+    if config.getoption("browser", default=False):
+        return
+    here = Path(__file__).parent
+    mark = pytest.mark.skip(reason=f"BROWSER TEST SKIPPED: {NOT_ASKED}")
+    for item in items:
+        if Path(str(item.path)).is_relative_to(here):
+            item.add_marker(mark)
 
 
 @pytest.fixture(scope="session")
@@ -178,8 +214,8 @@ def browser_context(chromium_path, lab, tmp_path_factory):
             headless=True,
             args=CHROMIUM_ARGS,
             env=env,
-            viewport={"width": 1280, "height": 1000},
-            device_scale_factor=1,
+            viewport=dict(VIEWPORT),
+            device_scale_factor=DEVICE_SCALE,
         )
         context.set_default_timeout(30_000)
         yield context

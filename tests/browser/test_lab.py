@@ -45,13 +45,19 @@ from browser_harness import (
     SCREENSHOTS,
 )
 
+BASELINE = Path(__file__).parent / "fixtures" / "baseline_interact.ipynb"
+DRAG_S = 1.3  # the main slider is dragged across its whole range in about this time
+DRAG_STEPS = 40
+SETTLE_QUIET_SHOTS = 3  # settled = this many identical screenshots in a row
+SETTLE_GUARD_S = 15.0  # a hang guard: not settled by then fails
+
 LATENCY_MOVES = 3  # median of 3: each move costs 1-2 s of a 180 s budget on a slow machine
 FIGURE_TIMEOUT_S = 10.0  # a figure not drawn (canvas >= 50 x 50 px) by then fails
 PIXEL_TIMEOUT_S = 5.0  # a move whose figure has not changed by then fails
 UPDATE_SCREENSHOTS = os.environ.get("FLIGHTDYN_UPDATE_SCREENSHOTS", "") not in ("", "0")
 # a control whose kernel value the front end changes after Run All fails the test unless 0
 STRICT_STATE = os.environ.get("FLIGHTDYN_BROWSER_STRICT_STATE", "1") != "0"
-DOC_SCREENSHOT_WIDTH = 720  # [px] committed screenshots are scaled down to this width
+DOC_SCREENSHOT_WIDTH = 2200  # [px] committed screenshots (device scale 2) wider are scaled
 
 
 def discover() -> tuple[list[Path], str]:
@@ -121,6 +127,26 @@ JS_DOM_ERRORS = """() => {
       '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.widget-view+json"]')];
   const unrendered = views.filter(v => !v.querySelector('.jupyter-widgets, .lm-Widget')).length;
   return {stderr, widgetErrors, views: views.length, unrendered};
+}"""
+
+# Tag every cell node with its index (the nodes of JupyterLab 4.4's windowed notebook stay
+# the same objects while detached) and list the cells holding boxes matching ``sel``.
+JS_MARK_CELLS = """(sel) => {
+  const nb = window.jupyterapp.shell.currentWidget.content, out = [];
+  nb.widgets.forEach((w, i) => {
+    w.node.dataset.flightdynCell = String(i);
+    const n = w.node.querySelectorAll(sel).length;
+    if (n) out.push([i, n]);
+  });
+  return out;
+}"""
+
+# Scroll a cell into view through the notebook's own API: JupyterLab 4.4's default
+# windowing mode hides cells out of view (display: none), where Playwright cannot scroll.
+JS_SCROLL_TO_CELL = """async (i) => {
+  const nb = window.jupyterapp.shell.currentWidget.content;
+  if (typeof nb.scrollToItem === 'function') await nb.scrollToItem(i, 'start');
+  else nb.widgets[i].node.scrollIntoView();
 }"""
 
 # min/max/step/value of a slider, from its noUiSlider instance (aria values are rounded)
@@ -333,12 +359,20 @@ class Page:
 
 
 class Explorer:
-    """One ``.flightdyn-explorer`` box; every locator is scoped to it."""
+    """One ``.flightdyn-explorer`` box (in notebook cell ``cell``); locators are scoped to it."""
 
-    def __init__(self, page, box, index: int):
+    def __init__(self, page, box, index: int, cell: int | None = None):
         self.page = page
         self.box = box
         self.index = index  # 1-based
+        self.cell = cell
+
+    def show(self) -> None:
+        """Scroll the explorer's cell into view (the notebook's API), then the box."""
+        if self.cell is not None:
+            self.page.evaluate(JS_SCROLL_TO_CELL, self.cell)
+            self.page.wait_for_timeout(150)
+        self.box.scroll_into_view_if_needed()
 
     def controls(self) -> list[tuple[str, object]]:
         """(name, slider view) for each slider in the box, in DOM order."""
@@ -364,7 +398,8 @@ class Explorer:
         figs = self.box.locator(".jupyter-matplotlib-canvas-container")
         if figs.count():
             return figs
-        return self.box.locator(".jupyter-widgets-output-area, .widget-html-content")
+        # an inline figure in an Output widget (the interact baseline)
+        return self.box.locator(".widget-output")
 
     def whole(self, path: Path) -> bytes:
         """Screenshot of the whole box, growing the viewport for a moment if it is taller or
@@ -379,7 +414,7 @@ class Explorer:
             )
             self.page.wait_for_timeout(300)  # Lab relayouts
         try:
-            self.box.scroll_into_view_if_needed()
+            self.show()
             r = self.box.evaluate(JS_BOX_NEED)
             clip = {"x": r["x"], "y": r["y"], "width": r["w"], "height": r["h"]}
             return self.page.screenshot(path=path, clip=clip)
@@ -455,19 +490,28 @@ def _save_doc_screenshot(png: bytes, path: Path) -> None:
     img.save(path, optimize=True)
 
 
-def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) -> list[str]:
-    """Move every slider of one explorer; return the problems found."""
+def _drive_explorer(
+    nb: Page, ex: Explorer, stem: str, out_dir: Path, report, baseline: bool = False
+) -> list[str]:
+    """Move every control of one explorer; return the problems found.
+
+    ``baseline``: the naive ``interact`` notebook: latency and drag only, into
+    ``report.baseline``; its width is reported, not checked.
+    """
     from playwright.sync_api import TimeoutError as PlaywrightTimeout  # only when it runs
 
     page, problems = nb.page, []
     controls = ex.controls()
     label = f"{stem} explorer {ex.index}"
     entry = {"notebook": stem, "index": ex.index, "controls": [n for n, _ in controls]}
-    report.explorers.append(entry)
+    if baseline:
+        report.baseline = entry
+    else:
+        report.explorers.append(entry)
     if not controls:
         return [f"{label}: no slider (.widget-slider) inside the explorer box"]
     # ipympl sizes its canvas after a kernel round trip, once the view is on screen
-    ex.box.scroll_into_view_if_needed()
+    ex.show()
     deadline = time.monotonic() + FIGURE_TIMEOUT_S
     while True:
         clips = ex.clips()
@@ -483,18 +527,20 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
         ex.box.screenshot(path=out_dir / f"{stem}-explorer{ex.index}-not-drawn.png")
         return [f"{label}: figure not drawn after {FIGURE_TIMEOUT_S:.0f} s (canvas {sizes} px)"]
 
-    ex.box.scroll_into_view_if_needed()
+    ex.show()
     need = ex.box.evaluate(JS_BOX_NEED)
     width, room = need["w"], need["vw"]
-    if width > room + 1:
-        report.notes.append(
-            f"{label} is {width:.0f} px wide, the notebook shows {room:.0f} px of it "
-            f"(viewport {page.viewport_size['width']} px, file browser closed)"
+    entry["fit"] = {"w": round(width), "room": round(room), "ok": width <= room + 1}
+    if width > room + 1 and not baseline:  # issue 12: fits a laptop, file browser open
+        problems.append(
+            f"{label} is {width:.0f} px wide, the notebook column shows {room:.0f} px of it "
+            f"(viewport {page.viewport_size['width']} x {page.viewport_size['height']} px, "
+            "file browser open)"
         )
     ex.wait_stable(ex.clips())
     entry["size_px"] = [round(need["w"]), round(need["h"])]
     before_png = ex.whole(out_dir / f"{stem}-explorer{ex.index}-before.png")
-    if UPDATE_SCREENSHOTS and entry["notebook"] != _slug(PROBE):
+    if UPDATE_SCREENSHOTS and entry["notebook"] not in (_slug(PROBE), _slug(BASELINE)):
         _save_doc_screenshot(before_png, SCREENSHOTS / f"{stem}-explorer{ex.index}.png")
 
     def key_move(name, slider, watch: bool = False, presses: int = 1) -> float | None:
@@ -516,7 +562,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
             key = "ArrowLeft" if top else "ArrowRight"
             clips = ex.clips()
             before = ex.wait_stable(clips)
-            if watch:
+            if watch and ex.canvas().count():
                 ex.canvas().evaluate(JS_WATCH)
             t0 = time.perf_counter()
             page.keyboard.press(key)
@@ -538,7 +584,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
         n = sum(_changed_pixels(a, b) for a, b in zip(before, after))
         if n == 0:
             problems.append(f"{label}: '{name}' screenshots differ but no pixel did")
-        if watch:
+        if watch and ex.canvas().count():
             try:
                 got = page.wait_for_function(JS_WATCH_RESULT, timeout=2000, polling=20)
                 inpage.append(got.json_value())
@@ -558,17 +604,17 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
             report.notes.append(f"{label}: '{name}' is not a 1- or 2-handle slider; not typed")
             return
         if readout.get_attribute("contenteditable") != "true":
-            report.notes.append(f"{label}: '{name}' readout is not editable; not typed into")
+            entry.setdefault("not_typed", []).append(name)  # a SelectionSlider's label
             return
         lo, hi, step = info["min"], info["max"], info["step"]
         # a FloatLogSlider's noUiSlider works on the exponent: readout shows 10**value
         shown0 = _parse_numbers(readout.inner_text())
         v = info["value"]
-        info["log"] = (
-            bool(shown0)
-            and abs(shown0[0] - v) > 2 * max(step, 1e-9)
-            and abs(shown0[0] - 10**v) <= 0.01 * abs(10**v)
-        )
+        off = bool(shown0) and abs(shown0[0] - v) > 2 * max(step, 1e-9)
+        info["log"] = off and abs(v) < 300 and abs(shown0[0] - 10**v) <= 0.01 * abs(10**v)
+        if off and not info["log"]:  # a SelectionSlider: the noUiSlider holds the index
+            entry.setdefault("not_typed", []).append(name)
+            return
         decimals = max(0, -int(f"{step:e}".split("e")[1])) if step else 3
 
         def snap(x):
@@ -608,6 +654,59 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
         nb.wait_idle(timeout=30, quiet=2)
         entry.setdefault("typed_ms", {})[name] = None if ms is None else round(ms, 1)
 
+    def drag(name, slider) -> None:
+        """Drag the handle from the low end across the whole range in about DRAG_S s, then
+        time release -> the figure settled (SETTLE_QUIET_SHOTS identical screenshots) with
+        the status line naming the readout's final value."""
+        handle = slider.locator(".noUi-handle").first
+        track = slider.locator(".noUi-target").first
+        readout = slider.locator(".widget-readout")
+        status = ex.box.locator(".flightdyn-status")
+        handle.scroll_into_view_if_needed()
+        clips = ex.clips()
+        handle.scroll_into_view_if_needed()
+        hb, tb = handle.bounding_box(), track.bounding_box()
+        if not hb or not tb:
+            problems.append(f"{label}: '{name}' has no visible slider handle to drag")
+            return
+        y = hb["y"] + hb["height"] / 2
+        x0, x1 = tb["x"] - 4, tb["x"] + tb["width"] + 4
+        page.mouse.move(hb["x"] + hb["width"] / 2, y)
+        page.mouse.down()
+        page.mouse.move(x0, y, steps=4)
+        t_start = time.perf_counter()
+        for k in range(1, DRAG_STEPS + 1):
+            page.mouse.move(x0 + (x1 - x0) * k / DRAG_STEPS, y)
+            pause = t_start + DRAG_S * k / DRAG_STEPS - time.perf_counter()
+            if pause > 0:
+                time.sleep(pause)
+        drag_s = time.perf_counter() - t_start
+        page.mouse.up()
+        t_release = time.perf_counter()
+        final = readout.inner_text().strip()
+        d = {"control": name, "final": final, "drag_s": round(drag_s, 2), "settle_ms": None}
+        entry["drag"] = d
+        last, t_change, same, named = None, t_release, 0, not status.count()
+        while time.perf_counter() < t_release + SETTLE_GUARD_S:
+            shot = ex.shots(clips)
+            t = time.perf_counter()
+            if shot != last:
+                last, t_change, same = shot, t, 0
+            else:
+                same += 1
+            if status.count():
+                named = final.replace("\u2212", "-") in status.inner_text().replace("\u2212", "-")
+            # the kernel idle too: a busy kernel still has queued values to draw
+            if named and same >= SETTLE_QUIET_SHOTS and nb.state().get("status") == "idle":
+                d["settle_ms"] = round((t_change - t_release) * 1000.0, 1)
+                break
+            time.sleep(0.02)
+        if d["settle_ms"] is None:
+            d["why"] = (f"status line {status.inner_text()!r} never named {final!r}"
+                        if not named else f"figure still changing after {SETTLE_GUARD_S:.0f} s")
+            problems.append(f"{label}: drag of '{name}' to {final}: {d['why']}")
+        nb.wait_idle(timeout=30, quiet=2)
+
     def pick_other(name, select) -> None:
         """Choose the next option of a Dropdown: the figure (or at least the box) must change."""
         options = select.locator("option")
@@ -644,14 +743,16 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
             break
         samples.append(ms)
     phase["latency"] = time.monotonic()
-    for name, slider in controls:
+    drag(lat_name, lat_slider)
+    phase["drag"] = time.monotonic()
+    for name, slider in [] if baseline else controls:
         if name != lat_name:
             key_move(name, slider, presses=5)
     phase["keys"] = time.monotonic()
-    for name, slider in controls:
+    for name, slider in [] if baseline else controls:
         type_value(name, slider)
     phase["typing"] = time.monotonic()
-    for name, select in ex.dropdowns():
+    for name, select in [] if baseline else ex.dropdowns():
         pick_other(name, select)
     phase["dropdowns"] = time.monotonic()
     t_prev = phase.pop("start")
@@ -667,9 +768,16 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
         problems.append(
             f"{label}: keypress -> pixels {entry['latency_ms']:.0f} ms > {LATENCY_FAIL_MS:.0f} ms"
         )
-    ex.box.scroll_into_view_if_needed()
+    ex.show()
     ex.whole(out_dir / f"{stem}-explorer{ex.index}-after.png")
     return problems
+
+
+@pytest.mark.browser
+def test_baseline_interact(lab, lab_root, browser_context, browser_report):
+    """The naive way, measured in the same run: ``ipywidgets.interact`` redrawing an inline
+    figure of the longitudinal explorer's content (tests/browser/fixtures/)."""
+    _run_notebook(BASELINE, lab, lab_root, browser_context, browser_report, baseline=True)
 
 
 @pytest.mark.browser
@@ -677,11 +785,14 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report) ->
     "notebook", NOTEBOOKS or [None], ids=[p.stem for p in NOTEBOOKS] or ["no-notebook"]
 )
 def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_report):
-    report = browser_report
     if notebook is None:
         pytest.fail(f"no notebook to run: {SOURCE}")
-    if SOURCE not in report.notes:
-        report.notes.insert(0, SOURCE)
+    if SOURCE not in browser_report.notes:
+        browser_report.notes.insert(0, SOURCE)
+    _run_notebook(notebook, lab, lab_root, browser_context, browser_report)
+
+
+def _run_notebook(notebook, lab, lab_root, browser_context, report, baseline=False):
     if report.elapsed() > BUDGET_S:
         pytest.fail(f"browser test budget of {BUDGET_S:.0f} s used up before {notebook.name}")
     stem = _slug(notebook)
@@ -689,7 +800,7 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
     out_dir.mkdir(parents=True, exist_ok=True)
     for old in out_dir.glob(f"{stem}-*"):
         old.unlink()
-    if UPDATE_SCREENSHOTS and notebook != PROBE:
+    if UPDATE_SCREENSHOTS and notebook not in (PROBE, BASELINE):
         for old in SCREENSHOTS.glob(f"{stem}-explorer*.png"):
             old.unlink()
 
@@ -704,8 +815,11 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
         nb = Page(page, lab_path)
         page.goto(lab.url(lab_path))
         nb.wait_ready()
-        # the file browser would take 270 px: students close it to work with an explorer
-        page.evaluate("() => window.jupyterapp.shell.collapseLeft()")
+        # a laptop with the file browser open (issue 12): the explorers must fit beside it
+        page.evaluate(
+            "() => { const s = window.jupyterapp.shell; s.activateById('filebrowser');"
+            " s.expandLeft(); }"
+        )
         t["loaded"] = time.monotonic()
         nb.run_all()
         # queued behind the cells: the controls as the notebook leaves them, before the
@@ -737,8 +851,13 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
         if dom["unrendered"]:
             problems.append(f"{dom['unrendered']} of {dom['views']} widget outputs not rendered")
 
-        boxes = page.locator(".flightdyn-explorer")
-        n = boxes.count()
+        selector = ".widget-interact" if baseline else ".flightdyn-explorer"
+        where = [
+            (cell, k)
+            for cell, count in page.evaluate(JS_MARK_CELLS, selector)
+            for k in range(count)
+        ]
+        n = len(where)
         if n == 0 and dom["views"]:
             problems.append(f"{dom['views']} widget outputs but no .flightdyn-explorer box")
         elif n == 0:
@@ -748,8 +867,10 @@ def test_notebook_in_lab(notebook, lab, lab_root, browser_context, browser_repor
             if report.elapsed() > BUDGET_S:
                 problems.append(f"budget of {BUDGET_S:.0f} s used up at explorer {i + 1}")
                 break
+            cell, k = where[i]
+            box = page.locator(f'[data-flightdyn-cell="{cell}"] {selector}').nth(k)
             problems += _drive_explorer(
-                nb, Explorer(page, boxes.nth(i), i + 1), stem, out_dir, report
+                nb, Explorer(page, box, i + 1, cell), stem, out_dir, report, baseline
             )
         t["done"] = time.monotonic()
         report.notes.append(
