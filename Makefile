@@ -21,9 +21,9 @@ PY     := $(VENV)/bin/python
 venv_newest := .venv
 venv_oldest := .venv-oldest
 
-# The browser test needs --browser once tests/browser/conftest.py defines it (without it
-# `pytest tests` leaves the browser test out); older trees ran it without the option.
-BROWSER_FLAG := $(shell grep -q -- '"--browser"' tests/browser/conftest.py 2>/dev/null && echo --browser)
+# The browser test runs only when asked: `pytest tests` skips tests/browser (saying why)
+# unless --browser is given, so the quick path starts neither JupyterLab nor Chromium.
+BROWSER_FLAG := --browser
 PYTEST := -m pytest -p no:cacheprovider -rs
 NBVAL  := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg --ignore=notebooks/homework/build
 
