@@ -53,7 +53,8 @@ _T0 = 1.0  # the input starts at t = 1 s
 _WINDOWS = {"longitudinal": ((20.0, 401), (300.0, 601)), "lateral": ((20.0, 401), (200.0, 401))}
 _AMPLITUDE = (-10.0, 10.0)  # [deg]
 _DURATION = (0.5, 10.0)  # [s]
-_MARGINS = dict(left=0.09, right=0.985, bottom=0.075, top=0.955, wspace=0.25, hspace=0.45)
+_MARGINS = dict(left=0.1, right=0.985, bottom=0.075, top=0.955, wspace=0.3, hspace=0.45)
+_DAMPER_MARGINS = dict(left=0.08, right=0.985, bottom=0.1, top=0.94, wspace=0.45, hspace=0.35)
 
 
 def _f(x: float, d: int = 5) -> str:
@@ -164,7 +165,7 @@ class InputExplorer(Explorer):
             raise InputError(f"shape: expected one of {', '.join(SHAPES)}, got {shape!r}")
         amplitude = _number_in(amplitude, *_AMPLITUDE, "amplitude", "deg")
         duration = _number_in(duration, *_DURATION, "duration", "s")
-        super().__init__((10.6, 6.6), backend=backend)
+        super().__init__((9.2, 6.4), backend=backend)
         self.add_control("condition", _condition_dropdown(self.aircraft, fc))
         self.add_control("input", W.ToggleButtons(
             options=[(_INPUT_TEXT[k], k) for k in INPUTS], value=input, description="input"))
@@ -376,7 +377,7 @@ class YawDamperExplorer(Explorer):
         if washout not in WASHOUTS:
             raise InputError(f"washout: expected one of {WASHOUTS} s (0 = none), got "
                              f"{washout!r}")
-        super().__init__((10.6, 5.4), backend=backend)
+        super().__init__((9.2, 5.0), backend=backend)
         self.add_control("gain", exact_slider("gain K [s]", exact_values(*GAIN_RANGE, 2, [gain]),
                                               gain, ".2f", width="460px"))
         self.add_control("washout", W.Dropdown(
@@ -428,7 +429,7 @@ class YawDamperExplorer(Explorer):
 
     def build(self, fig, s):
         gs = fig.add_gridspec(2, 3, width_ratios=[1.25, 0.75, 1.1],
-                              **dict(_MARGINS, wspace=0.3, hspace=0.35))
+                              **_DAMPER_MARGINS)
         self.locus_plot = plotting.plot_root_locus(
             s.locus, ax=fig.add_subplot(gs[:, 0]), zoom_ax=fig.add_subplot(gs[:, 1]),
             current=s.roots, current_names=s.names, value=s.params.gain, critical=s.critical)
