@@ -42,7 +42,7 @@ EXAGGERATIONS = (1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2
 _AXES = ("longitudinal", "lateral")
 _MARGINS = {"longitudinal": dict(left=0.1, right=0.98, bottom=0.09, top=0.97, hspace=0.4),
             "lateral": dict(left=0.1, right=0.98, bottom=0.07, top=0.975, hspace=0.45)}
-_FIGSIZE = {"longitudinal": (10.0, 5.6), "lateral": (10.0, 7.2)}
+_FIGSIZE = {"longitudinal": (9.2, 5.4), "lateral": (9.2, 7.0)}  # [in], a notebook column
 
 
 @dataclass(frozen=True)
@@ -226,6 +226,14 @@ class ModeShapeExplorer(Explorer):
                               mode_table_html=mode_table_html(ms))
 
     def build(self, fig, s):
+        if self.backend == "ipympl":
+            # Play sends a frame every 100 ms. ipympl's front end shows a new PNG by
+            # replacing the <img> source, so a frame that arrives before the previous one
+            # has loaded replaces it unseen; with difference frames (ipympl's default for
+            # an opaque figure) the pixels that frame erased then stay: trails of old
+            # symbols and cursors (seen in Chromium). A not-quite-opaque figure makes
+            # every frame a full image, so a skipped frame leaves nothing behind.
+            fig.patch.set_alpha(0.99)
         self.plot = plot_mode_motion(s.path, fig=fig, exaggeration=s.exaggeration,
                                      margins=_MARGINS[self.axis])
         self._shown = (s.path, s.exaggeration)
