@@ -117,6 +117,7 @@ PARAMETER_TEXT = {
 _UNSTABLE_COLOR = "#b00020"
 _GRID_COLOR = "#b0b0b0"
 _ZETA_GRID = (0.1, 0.2, 0.4, 0.6, 0.8, 0.95)
+_ZETA_LABEL_PX = (22.0, 11.0)  # [px] room of one zeta label ("0.95" at 7 pt)
 _N_CIRCLES = 6
 _N_CRITICAL_LABELS = 8
 
@@ -458,14 +459,28 @@ class SPlaneGrid:
         R = max(corners) if corners else 1.0
         R = R if R > 0 else 1.0
         ymax = max(abs(y0), abs(y1)) or R
-        for z, line, lab in zip(self.zetas, self.rays, self.zeta_labels or [None] * 99):
+        placed = []  # label positions as fractions of the view
+        order = sorted(range(len(self.zetas)), key=lambda k: -self.zetas[k])
+        for k in order:
+            z, line = self.zetas[k], self.rays[k]
+            lab = self.zeta_labels[k] if self.zeta_labels else None
             s = math.sqrt(max(1.0 - z * z, 0.0))
             line.set_data([0.0, -z * R, np.nan, 0.0, -z * R], [0.0, s * R, np.nan, 0.0, -s * R])
             if lab is not None:
-                # label where the ray leaves the upper view, or at the left edge
+                # label where the ray leaves the upper view, or at the left edge; not
+                # within a label's width of one already placed (rays near the imaginary
+                # axis end close together: "0.20.1")
                 r_lab = 0.9 * min(ymax / s if s > 0 else R, -x0 / z if z > 0 and x0 < 0 else R)
-                lab.set_position((-z * r_lab, s * r_lab))
-                lab.set_visible(x0 < -z * r_lab < x1 and y0 < s * r_lab < y1)
+                x, y = -z * r_lab, s * r_lab
+                fx, fy = (x - x0) / ((x1 - x0) or 1.0), (y - y0) / ((y1 - y0) or 1.0)
+                gx = _ZETA_LABEL_PX[0] / max(self.ax.bbox.width, 1.0)  # [fraction]
+                gy = _ZETA_LABEL_PX[1] / max(self.ax.bbox.height, 1.0)
+                free = all(abs(fx - px) > gx or abs(fy - py) > gy for px, py in placed)
+                show = x0 < x < x1 and y0 < y < y1 and free
+                lab.set_position((x, y))
+                lab.set_visible(show)
+                if show:
+                    placed.append((fx, fy))
         step = _nice_step(max(corners) / _N_CIRCLES) if corners else 1.0
         theta = np.linspace(math.pi / 2, 3 * math.pi / 2, 91)
         for k, line in enumerate(self.circles):
@@ -643,7 +658,9 @@ def plot_response(t, x=None, *, states=None, units=None, ax=None, axes=None,
             a.set_ylabel(state_label(s, units[states.index(s)]))
     axes[-1].set_xlabel("t [s]")
     if legend and not separate:
-        axes[0].legend(loc="upper right", fontsize=8, ncols=min(n, 4))
+        # right half only: the traces start at t = 0 on the left (issue 12: legends over
+        # the traces at t = 0)
+        axes[0].legend(loc="upper right", fontsize=8, ncols=min(n, 2), framealpha=0.85)
     if title:
         axes[0].set_title(title, fontsize=10)
     status_text = axes[0].text(0.01, 0.02, "", transform=axes[0].transAxes, fontsize=8,
@@ -1255,6 +1272,8 @@ class LocusPlot(_Drawn):
     legend_loc: str = "lower left"
     legend_key: tuple = ()
     dynamic: bool = False
+    #: the legend lists 'current' only when a current marker is drawn
+    show_current: bool = True
 
     @property
     def animated(self) -> list:
@@ -1395,10 +1414,11 @@ class LocusPlot(_Drawn):
             if title != self.ax.get_title():
                 self.ax.set_title(title, fontsize=10)
                 self.stale_static = True
-        self._set_legend(names, values)
+        self._set_legend(names, values, bool(_critical_points(critical)))
         self.set_critical(critical)
 
-    def _set_legend(self, names, values):
+    def _set_legend(self, names, values, has_critical: bool = True):
+        """Mode colours, start/end, and only the markers that are drawn."""
         seen = []
         for nm in names.ravel():
             if nm not in seen:
@@ -1406,7 +1426,7 @@ class LocusPlot(_Drawn):
         order = [n for n in MODE_COLORS if n in seen] + [n for n in seen if n not in MODE_COLORS]
         order = [n for n in order if n]
         key = (tuple(order), f"{values[0]:.4g}" if values.size else "",
-               f"{values[-1]:.4g}" if values.size else "")
+               f"{values[-1]:.4g}" if values.size else "", has_critical, self.show_current)
         if key == self.legend_key and self.legend is not None:
             return
         self.legend_key = key
@@ -1417,10 +1437,12 @@ class LocusPlot(_Drawn):
                        label=f"start ({key[1]})"),
                 Line2D([], [], ls="", marker="s", color="k", ms=4, label=f"end ({key[2]})"),
             ]
-        handles += [Line2D([], [], ls="", marker="o", mfc="#dddddd", mec="k", ms=8,
-                           label="current"),
-                    Line2D([], [], ls="", marker="D", mfc="#ffd700", mec="k", ms=6,
-                           label="critical")]
+        if self.show_current:
+            handles.append(Line2D([], [], ls="", marker="o", mfc="#dddddd", mec="k", ms=8,
+                                  label="current"))
+        if has_critical:
+            handles.append(Line2D([], [], ls="", marker="D", mfc="#ffd700", mec="k", ms=6,
+                                  label="critical"))
         if self.legend is not None:
             self.legend.remove()
         where = self.ax
@@ -1470,7 +1492,7 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
                     current=None, current_names=None, value: float | None = None,
                     critical=None, grid: bool = True,
                     legend_loc: str | None = None, text_loc: str | None = None,
-                    inset_bounds=(0.03, 0.56, 0.36, 0.4)) -> LocusPlot:
+                    inset_bounds=(0.15, 0.56, 0.33, 0.4)) -> LocusPlot:
     """Root locus of a parameter sweep (Figs. 5.7, 5.11, 5.12).
 
     Parameters
@@ -1501,7 +1523,8 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
     text_loc : str, optional
         Corner of the current-value text ('upper left', 'lower right', ...).
     inset_bounds : (x, y, w, h)
-        Position of an inset zoom in axes fractions (default upper left).
+        Position of an inset zoom in axes fractions (default upper left, leaving room
+        for its tick labels inside the main view).
 
     Returns
     -------
@@ -1518,6 +1541,12 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
             ax, zoom_ax = fig.subplots(1, 2, width_ratios=[1.4, 1.0])
     if zoom is not False and zoom_ax is None:
         zoom_ax = ax.inset_axes(list(inset_bounds))
+        # a white backdrop under the inset and its tick labels: they are not drawn over
+        # the main view's branches and grid (issue 12)
+        bx, by, bw, bh = inset_bounds
+        ax.add_patch(Rectangle((max(bx - 0.09, 0.0), max(by - 0.1, 0.0)), bw + 0.1, bh + 0.11,
+                               transform=ax.transAxes, fc="white", ec="none", alpha=0.9,
+                               zorder=4.6))
     separate_zoom = zoom_ax is not None and zoom_ax.get_subplotspec() is not None
     if legend_loc is None:
         legend_loc = "zoom" if separate_zoom else "lower left"
@@ -1554,19 +1583,23 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
                          fontsize=9, zorder=6)
     ax.set_xlabel(r"Re($\lambda$) [1/s]")
     ax.set_ylabel(r"Im($\lambda$) [1/s]")
-    ax.locator_params(axis="x", nbins=6)
+    ax.locator_params(axis="x", nbins=5)
     if zoom_ax is not None and zoom_ax.get_subplotspec() is not None:
         zoom_ax.set_xlabel(r"Re($\lambda$) [1/s]")
     labels = []
-    for _ in range(_N_CRITICAL_LABELS):
+    for k in range(_N_CRITICAL_LABELS):
         for a in [ax] + ([zoom_ax] if zoom_ax is not None else []):
-            labels.append(a.annotate("", (0, 0), xytext=(4, 4), textcoords="offset points",
+            # alternately above right and below left of the diamond: two close critical
+            # values read "2 3", not "23"
+            off = (4, 4) if k % 2 == 0 else (-10, -12)
+            labels.append(a.annotate("", (0, 0), xytext=off, textcoords="offset points",
                                      fontsize=7, color="#333333", zorder=6,
                                      annotation_clip=True, visible=False))
     drawn = LocusPlot(
         ax.figure, ax, zoom_ax, layer["branches"], layer["start"], layer["end"], arrows,
         layer["current"], layer["critical"], labels, value_text, zoom_parts, grids, zoom_box,
-        None, getattr(locus, "parameter", ""), zoom, zoom_fraction, owns, legend_loc)
+        None, getattr(locus, "parameter", ""), zoom, zoom_fraction, owns, legend_loc,
+        show_current=current is not None)
     drawn.set_locus(locus, critical)
     if current is not None:
         drawn.update(current, current_names, value)
