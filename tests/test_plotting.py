@@ -302,3 +302,49 @@ def test_given_axes_are_used_and_not_owned(lon):
     drawn = plotting.plot_response(t, x, states=lon.states, ax=ax)
     assert drawn.axes == (ax,) and drawn.figure is fig and not drawn.owns_figure
     assert drawn._repr_png_() is None
+
+
+def _overlaps(texts, renderer):
+    boxes = [t.get_window_extent(renderer) for t in texts if t.get_visible() and t.get_text()]
+    return [(a, b) for i, a in enumerate(boxes) for b in boxes[i + 1:] if a.overlaps(b)]
+
+
+def test_explorer_labels_do_not_overlap(fc2):
+    """Issue 12: zeta-ray labels ran together ('0.20.1'), critical numbers too ('23')."""
+    from flightdyn import widgets
+
+    for ex in (widgets.longitudinal_explorer(), widgets.lateral_explorer(Cn_beta=0.5)):
+        fig = ex.figure
+        fig.canvas.draw()
+        r = fig.canvas.get_renderer()
+        for lp in [getattr(ex, "locus_plot", None), *getattr(ex, "locus_plots", {}).values()]:
+            if lp is None:
+                continue
+            for grid in lp.grids:
+                assert not _overlaps(grid.zeta_labels, r)
+            for v in range(2 if lp.zoom_parts else 1):
+                assert not _overlaps(lp.critical_labels[v::2 if lp.zoom_parts else 1], r)
+        ex.close()
+
+
+def test_locus_legend_lists_only_drawn_markers(fc2):
+    locus = loci.sweep(fc2, "static_margin", np.linspace(0.3, 0.1, 21))
+    labels = lambda p: [t.get_text() for t in p.legend.get_texts()]  # noqa: E731
+    bare = plotting.plot_root_locus(locus, zoom=False)
+    assert "critical" not in labels(bare) and "current" not in labels(bare)
+    crit = loci.critical_values(fc2, "static_margin", (0.3, -0.05))
+    full = plotting.plot_root_locus(locus, zoom=False, critical=crit,
+                                    current=locus.eigenvalues[0])
+    assert "critical" in labels(full) and "current" in labels(full)
+
+
+def test_response_legend_leaves_t0_free(lon):
+    """Issue 12: the legend sat over the traces at t = 0 (four columns across the top)."""
+    t = np.linspace(0, 20, 201)
+    x = response.free_response(lon, response.unit_perturbation(lon, "alpha"), t)
+    p = plotting.plot_response(t, x, states=lon.states, units=lon.state_units)
+    fig = p.figure
+    fig.canvas.draw()
+    leg = p.axes[0].get_legend().get_window_extent(fig.canvas.get_renderer())
+    x0 = p.axes[0].transData.transform((t[0], 0.0))[0]
+    assert leg.x0 > x0 + 0.25 * p.axes[0].bbox.width
