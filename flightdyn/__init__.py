@@ -70,7 +70,19 @@ from .flying_qualities import (
     load_criteria,
     rate_mode,
 )
-from .loci import PARAMETERS, CriticalValue, Locus, critical_values, sweep, tracked_modes
+from .loci import (
+    PARAMETERS,
+    CriticalValue,
+    Locus,
+    condition_at,
+    critical_values,
+    event_function,
+    refine_root,
+    sweep,
+    track_roots,
+    tracked_modes,
+    tracked_names,
+)
 from .modal import (
     NEUTRAL_TOL,
     PAIR_RTOL,
@@ -173,6 +185,7 @@ __all__ = [
     "Phasor", "phasor", "lag_deg",
     # parameter loci
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes",
+    "track_roots", "tracked_names", "condition_at", "event_function", "refine_root",
     # flying qualities (MIL-F-8785C levels)
     "flying_qualities", "flying_qualities_map", "level_boundaries", "rate_mode",
     "load_criteria", "format_criteria_table", "format_level_summary", "FlyingQualities",

@@ -32,7 +32,7 @@ from ._checks import number, readonly
 from .approximations import short_period_approximation
 from .derivatives import as_derivatives
 from .errors import InputError
-from .loci import CriticalValue, Locus
+from .loci import CriticalValue, Locus, event_function, refine_root, track_roots, tracked_names
 from .modal import Mode, classify_roots, mode_from_eigenvalue, mode_roots, modes
 from .response import Response, doublet_input, forced_response, pulse_input, step_input
 from .statespace import StateSpace, state_conversion
@@ -491,47 +491,6 @@ def _named_open_loop(sys: StateSpace, A0: np.ndarray) -> tuple[np.ndarray, list[
     return np.array(roots, dtype=complex), names
 
 
-def _track(raw: np.ndarray, first: np.ndarray) -> np.ndarray:
-    """raw (N, n) reordered so each column follows one root (least-squares matching of
-    consecutive points, ``scipy.optimize.linear_sum_assignment``); column order at the
-    first point follows ``first``."""
-    out = np.empty_like(raw)
-    from scipy.optimize import linear_sum_assignment  # deferred: `import flightdyn` stays light
-
-    prev = first
-    for i in range(raw.shape[0]):
-        cost = np.abs(prev[:, None] - raw[i][None, :]) ** 2
-        _, col = linear_sum_assignment(cost)
-        out[i] = raw[i][col]
-        prev = out[i]
-    return out
-
-
-def _carry_names(lam: np.ndarray, osc: np.ndarray, first: list[str]) -> np.ndarray:
-    """Names carried along the branches; a pair formed from two real roots of different
-    modes takes both names ('spiral-washout'), a pair that splits keeps its name."""
-    n_pts, n = lam.shape
-    names = np.empty((n_pts, n), dtype="<U40")
-    cur = list(first)
-    for i in range(n_pts):
-        if i > 0:
-            formed = np.flatnonzero(osc[i] & ~osc[i - 1])
-            done = set()
-            for c in formed:
-                if c in done:
-                    continue
-                rest = [d for d in formed if d != c and d not in done]
-                if not rest:
-                    continue
-                d = min(rest, key=lambda e: abs(lam[i, e] - np.conj(lam[i, c])))
-                done.update((c, d))
-                if cur[c] != cur[d]:
-                    joined = "-".join(sorted({cur[c], cur[d]}))
-                    cur[c] = cur[d] = joined
-        names[i] = cur
-    return names
-
-
 def _loop(plant, output, input, washout):
     sys = _plant(plant)
     j = _input(sys, input)
@@ -558,14 +517,11 @@ def _locus_arrays(sys, A0, dA, g):
     A = A0 + g[:, None, None] * dA  # the closed loop is affine in K
     raw = np.linalg.eigvals(A).astype(complex)
     first_roots, first_names = _named_open_loop(sys, A0)
-    # order the first point like the open-loop roots at K = 0 (or the nearest gain)
-    lam0 = np.linalg.eigvals(A0 + g[0] * dA).astype(complex)
-    from scipy.optimize import linear_sum_assignment  # deferred: `import flightdyn` stays light
-
-    _, col = linear_sum_assignment(np.abs(first_roots[:, None] - lam0[None, :]) ** 2)
-    lam = _track(raw, lam0[col])
+    # columns continuous over K, the first point in the order of the open-loop roots
+    # at K = 0; names by the naming rule of flightdyn.loci
+    lam = track_roots(raw, first_roots)
     osc, _ = classify_roots(lam)  # the package's one test of "complex"
-    names = _carry_names(lam, osc, first_names)
+    names = tracked_names(lam, first_names)
     return A, lam, osc, names
 
 
@@ -573,11 +529,13 @@ def gain_locus(plant: StateSpace, gains, output: str = "r", input: str = "delta_
                washout: float | None = None) -> Locus:
     """Roots of the closed loop of :func:`feedback` over a sweep of the gain K.
 
-    Each column follows one root continuously (matching consecutive gains); the
-    roots are named at K = 0 by :func:`flightdyn.modes` of the plant (the washout's
-    root -1/tau is 'washout') and every name is carried along its branch. A pair that
-    forms from two real roots of different modes takes both names, e.g.
-    'spiral-washout'.
+    Each column follows one root continuously (:func:`flightdyn.loci.track_roots`);
+    the roots are named at K = 0 by :func:`flightdyn.modes` of the plant (the washout's
+    root -1/tau is 'washout') and every name is carried along its branch by the naming
+    rule of :mod:`flightdyn.loci` (:func:`flightdyn.loci.tracked_names`, the rule of
+    the coefficient sweeps): a pair that forms from two real roots of different modes
+    is 'roll-spiral' (roll and spiral), 'third oscillatory' (two longitudinal modes)
+    or takes both names, e.g. 'roll-washout'; a pair that splits keeps its name.
 
     Parameters
     ----------
@@ -606,20 +564,6 @@ def gain_locus(plant: StateSpace, gains, output: str = "r", input: str = "delta_
                  method="affine")
 
 
-def _discriminant(lam):
-    i, j = np.triu_indices(len(lam), 1)
-    return float(np.real(np.prod((lam[i] - lam[j]) ** 2)))
-
-
-def _det(lam):
-    return float(np.real(np.prod(lam)))  # (-1)^n a0: zero when a real root crosses 0
-
-
-def _orlando(lam):
-    i, j = np.triu_indices(len(lam), 1)  # Hurwitz determinant: prod (lambda_i + lambda_j)
-    return float(np.real(np.prod(lam[i] + lam[j])))
-
-
 def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
                          input: str = "delta_r", washout: float | None = None,
                          n: int = 401) -> list[CriticalValue]:
@@ -628,10 +572,11 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
     The counterpart of :func:`flightdyn.critical_values` for the gain K of
     :func:`feedback`: the gains between ``bounds`` are sampled at ``n`` points and the
     roots tracked (:func:`gain_locus`); each interval where the number of complex
-    roots or of unstable roots changes is refined with ``brentq`` on the
-    discriminant of the characteristic polynomial (critical damping), on det A (a
-    real root crossing zero) or on the Hurwitz determinant prod_{i<j}(lambda_i +
-    lambda_j) (a pair crossing the imaginary axis).
+    roots or of unstable roots changes is refined (:func:`flightdyn.loci.refine_root`,
+    ``brentq`` to 1e-10) on the functions of :func:`flightdyn.loci.event_function`:
+    the discriminant of the characteristic polynomial (critical damping), det A (a
+    real root crossing zero) or the Hurwitz determinant (a pair crossing the
+    imaginary axis).
 
     Parameters
     ----------
@@ -664,30 +609,23 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
     def roots(K):
         return np.linalg.eigvals(A0 + K * dA).astype(complex)
 
-    from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
-
     found = []
     for i in range(len(g) - 1):
         checks = []
         if osc[i].sum() != osc[i + 1].sum():
-            checks.append(("critical damping", _discriminant))
+            checks.append(("critical damping", None))
         ua, ub = sign[i] > 0, sign[i + 1] > 0
         for c in np.flatnonzero(ua != ub):
             checks.append(("real" if not (osc[i, c] or osc[i + 1, c]) else "pair", c))
         seen = set()
         for kind, arg in checks:
-            if kind == "critical damping":
-                func = _discriminant
-            else:
-                func = _det if kind == "real" else _orlando
+            func = event_function("coalescence" if kind == "critical damping" else kind)
             if (kind, func) in seen:
                 continue
             seen.add((kind, func))
-            fa, fb = func(roots(g[i])), func(roots(g[i + 1]))
-            if fa * fb > 0:
+            K = refine_root(lambda x, f=func: f(roots(x)), g[i], g[i + 1])
+            if K is None:
                 continue
-            K = g[i] if fa == 0 else g[i + 1] if fb == 0 else brentq(
-                lambda x, f=func: f(roots(x)), g[i], g[i + 1], xtol=1e-12)
             r = roots(K)
             if kind == "critical damping":
                 changed = np.flatnonzero(osc[i] != osc[i + 1])
@@ -808,9 +746,8 @@ def gain_for_damping(plant: StateSpace, bounds, mode: str = "dutch roll",
         near = near.conjugate() if near.imag < 0 else near
         return margin(complex(near))
 
-    from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
-
-    return float(brentq(f, g[i - 1], g[i], xtol=1e-10))
+    K = refine_root(f, g[i - 1], g[i])
+    return float(g[i]) if K is None else float(K)  # None: the sampled gain that meets both
 
 
 def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",

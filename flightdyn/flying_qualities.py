@@ -62,7 +62,7 @@ import numpy as np
 from ._checks import readonly
 from .aircraft import DATA_DIR, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import DataError, InputError
-from .loci import PARAMETERS
+from .loci import PARAMETERS, XTOL, condition_at, refine_root
 from .modal import PAIR_RTOL, classify_roots, modes
 from .statespace import lateral, longitudinal
 
@@ -111,7 +111,6 @@ _QUANTITIES = {
     "roll": ("tau",),
     "spiral": ("t_double",),
 }
-_XTOL = 1e-10  # as flightdyn.critical_values: absolute tolerance of refined values
 _MAX_DEPTH = 8
 _SUBDIVIDE = 8
 
@@ -892,10 +891,11 @@ def _check_parameter(parameter, where: str) -> None:
 
 
 def _at(fc: FlightCondition, changes: dict) -> FlightCondition:
-    changes = dict(changes)
-    sm = changes.pop("static_margin", None)
-    out = fc.replace(**changes) if changes else fc
-    return out.with_static_margin(sm) if sm is not None else out  # Fig. 5.7
+    """fc with several parameters changed (:func:`flightdyn.loci.condition_at` each; the
+    static margin last, since C_m_alpha = -C_L_alpha SM follows C_L_alpha)."""
+    for name in sorted(changes, key=lambda p: p == "static_margin"):
+        fc = condition_at(fc, name, changes[name])
+    return fc
 
 
 def _plant(fc: FlightCondition, axis: str) -> np.ndarray:
@@ -1079,8 +1079,9 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
 
     Like :func:`flightdyn.critical_values`: the range is sampled at ``n`` points
     (vectorised, as :func:`flying_qualities_map`), and every interval where a mode's
-    level changes is refined with ``scipy.optimize.brentq`` to 1e-10 — on the margin
-    value - limit of the criterion that changes (continuous), or, where that margin
+    level changes is refined with ``scipy.optimize.brentq`` to 1e-10
+    (:func:`flightdyn.loci.refine_root`, the tolerances of critical values) — on the
+    margin value - limit of the criterion that changes (continuous), or, where that margin
     has no sign change (the mode changed character), on the level itself (a step,
     which brentq brackets by bisection). An interval where a level changes by more
     than one is subdivided first.
@@ -1102,8 +1103,6 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
     list of LevelBoundary
         In sweep order.
     """
-    from scipy.optimize import brentq
-
     if not isinstance(fc, FlightCondition):
         raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
     _check_parameter(parameter, "parameter")
@@ -1129,21 +1128,21 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
     def refine(mode, pa, pb, la, lb, depth):
         if la == lb:
             return
-        if abs(la - lb) > 1 and depth < _MAX_DEPTH and abs(pb - pa) > _XTOL:
+        if abs(la - lb) > 1 and depth < _MAX_DEPTH and abs(pb - pa) > XTOL:
             sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
             levels = [la] + [rate(p).levels.get(mode, BEYOND_LEVEL_3) for p in sub[1:-1]] + [lb]
             for i in range(_SUBDIVIDE):
                 refine(mode, sub[i], sub[i + 1], levels[i], levels[i + 1], depth + 1)
             return
         fa, fb = rate(pa), rate(pb)
-        quantity, root = _margin_root(brentq, rate, mode, pa, pb, fa, fb)
+        quantity, root = _margin_root(rate, mode, pa, pb, fa, fb)
         if root is None:
             mid = 0.5 * (la + lb)
 
             def step(p):
                 return rate(p).levels.get(mode, BEYOND_LEVEL_3) - mid
 
-            root = brentq(step, pa, pb, xtol=_XTOL, rtol=4 * np.finfo(float).eps)
+            root = refine_root(step, pa, pb, la - mid, lb - mid)
         found.append(LevelBoundary(float(root), mode, int(la), int(lb), quantity, parameter))
 
     for mode, levels in lv.items():
@@ -1154,7 +1153,7 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
     return found
 
 
-def _margin_root(brentq, rate, mode, pa, pb, fa, fb):
+def _margin_root(rate, mode, pa, pb, fa, fb):
     """(quantity, root) on the continuous margin of the criterion that changes, or
     ('', None) when there is none with a sign change."""
     for ca in fa.criteria:
@@ -1178,8 +1177,7 @@ def _margin_root(brentq, rate, mode, pa, pb, fa, fb):
             continue
         if math.isfinite(ma) and math.isfinite(mb) and ma * mb < 0:
             try:
-                return ca.quantity, brentq(margin, pa, pb, xtol=_XTOL,
-                                           rtol=4 * np.finfo(float).eps)
+                return ca.quantity, refine_root(margin, pa, pb, ma, mb)
             except (InputError, ValueError):  # the criterion vanished inside the bracket
                 return ca.quantity, None
         return ca.quantity, None

@@ -8,6 +8,15 @@ mode each root belongs to.
 pair meets the real axis, or forms from two real roots) and where a root crosses the
 imaginary axis (a stability boundary), refined with a bracketing root finder.
 
+Building blocks for other modules (one public helper each, used by
+:mod:`flightdyn.control` and :mod:`flightdyn.flying_qualities`):
+:func:`track_roots` (continuous columns of an eigenvalue stack of any size),
+:func:`tracked_names` (the naming rule below, for any matrix family),
+:func:`condition_at` (a condition with one parameter changed, the static margin
+through C_m_alpha), :func:`event_function` (the continuous function of the roots that
+changes sign at an event) and :func:`refine_root` (the bracketing refinement with the
+tolerances of :func:`critical_values`, ``XTOL``).
+
 Naming rule along a sweep (tracked names)
 -----------------------------------------
 Mode names are decided once, not point by point:
@@ -20,13 +29,20 @@ Mode names are decided once, not point by point:
 
    * two real roots that meet and form a complex pair: if both came from the *same*
      mode the pair keeps that name (a split phugoid closing again); if they came from
-     *different* modes the pair is a new mode, the **third oscillatory** mode of the
-     longitudinal plant (Fig. 5.7) or the **roll-spiral** oscillation of the lateral
-     plant (a pair of any other two lateral parents is named 'oscillatory');
+     *different* modes the pair is a new mode: the **third oscillatory** mode when both
+     are longitudinal modes (Fig. 5.7), the **roll-spiral** oscillation from the roll
+     and spiral roots, and otherwise the two names joined in alphabetical order (a
+     yaw damper's roll root and washout root form the 'roll-washout' pair; the name
+     says which two roots coupled);
    * a complex pair that meets the real axis and splits keeps its name on both real
      roots (a non-oscillatory phugoid, condition 7; at condition 2 the Dutch roll,
      already unstable below C_n_beta ~ -0.032, splits into two real, diverging roots
      below C_n_beta ~ -0.268: the directional divergence, reported as 'dutch roll').
+
+The rule is the same for every family of plant matrices: the coefficient sweeps
+here and the gain loci of :mod:`flightdyn.control` (a 5-state loop with a washout,
+whose washout root is named 'washout') both use :func:`track_roots` and
+:func:`tracked_names`.
 
 So a name never jumps from one column to another, and a stability boundary is
 reported for the mode whose branch crosses the imaginary axis (a short-period root
@@ -49,6 +65,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import functools
 import itertools
 import math
 from dataclasses import dataclass
@@ -67,21 +84,21 @@ from .statespace import (
     longitudinal_implicit,
 )
 
-__all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes", "PARAMETERS"]
+__all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes", "PARAMETERS",
+           "track_roots", "tracked_names", "condition_at", "event_function", "refine_root",
+           "XTOL"]
 
 #: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
 #: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
 PARAMETERS = tuple(c for c in COEFFICIENTS if c != "CL") + ("static_margin",)
 _AXES = ("longitudinal", "lateral")
 _N = 4  # states of both aircraft plants
-_PERMS = np.array(list(itertools.permutations(range(_N))))  # (24, 4)
-_CODE = (_PERMS * _N ** np.arange(_N)).sum(axis=1)
-_INDEX = {int(c): k for k, c in enumerate(_CODE)}
-# _COMPOSE[o, r]: index of the permutation PERMS[r][PERMS[o]] (apply o, then r)
-_COMPOSE = [[_INDEX[int((_PERMS[r][_PERMS[o]] * _N ** np.arange(_N)).sum())]
-             for r in range(len(_PERMS))] for o in range(len(_PERMS))]
+_ENUMERATE_MAX = 6  # up to this many roots the best matching is found among all n!
 _AFFINE_RTOL = 1e-9  # entrywise, relative to the entry's size at the three points
-_XTOL = 1e-10  # absolute tolerance of the refined critical values [parameter units]
+#: Absolute tolerance of refined critical values [parameter units] (:func:`refine_root`).
+XTOL = 1e-10
+_RTOL = 4 * np.finfo(float).eps  # relative tolerance of the refinement (brentq's default)
+_LONGITUDINAL_MODES = frozenset({"short period", "phugoid", "third oscillatory"})
 _MAX_DEPTH = 8  # subdivisions of a bracket holding more than one event
 _SUBDIVIDE = 8
 
@@ -110,7 +127,8 @@ class Locus:
         (the naming rule of this module: named by :func:`flightdyn.modes` at the
         first value, changed only where two real roots of different modes form a
         pair): 'short period', 'phugoid', 'third oscillatory', 'dutch roll',
-        'roll', 'spiral', 'roll-spiral', 'oscillatory'.
+        'roll', 'spiral', 'roll-spiral', or two names joined ('dutch roll-spiral';
+        in a gain locus 'roll-washout').
     branch_names : ndarray, shape (n,), str
         ``mode_names[0]``: the mode each column starts in.
     oscillatory : ndarray, shape (N, n), bool
@@ -254,7 +272,29 @@ def _check_values(values) -> np.ndarray:
 
 # -- plants over a parameter ------------------------------------------------------
 
-def _condition(fc: FlightCondition, parameter: str, value: float) -> FlightCondition:
+def condition_at(fc: FlightCondition, parameter: str, value: float) -> FlightCondition:
+    """The flight condition with one parameter of :data:`PARAMETERS` set to ``value``.
+
+    A coefficient is replaced (``fc.replace``); the static margin sets
+    C_m_alpha = -C_L_alpha SM (``fc.with_static_margin``, Fig. 5.7). Every other
+    coefficient is held fixed.
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    parameter : str
+        A name in :data:`PARAMETERS`.
+    value : float
+        The new value [per rad, per unit rate, per Mach; fraction of cbar for the
+        static margin].
+
+    Returns
+    -------
+    FlightCondition
+    """
+    if parameter not in PARAMETERS:
+        _check_parameter(parameter, "lateral" if parameter in LATERAL_COEFFICIENTS
+                         else "longitudinal")
     if parameter == "static_margin":
         return fc.with_static_margin(value)  # C_m_alpha = -C_L_alpha SM (Fig. 5.7)
     return fc.replace(**{parameter: value})
@@ -288,13 +328,13 @@ class _Family:
 
     def plant(self, value: float) -> StateSpace:
         try:
-            return self._build(_condition(self.fc, self.parameter, float(value)), self.exact)
+            return self._build(condition_at(self.fc, self.parameter, float(value)), self.exact)
         except InputError as exc:
             raise InputError(f"values: at {self.parameter} = {float(value)!r}: {exc}") from None
 
     def implicit(self, value: float):
         """I_n, A_n (Eqs. 5.41, 5.82); I_n = 1 for the approximate plants."""
-        fc = _condition(self.fc, self.parameter, float(value))
+        fc = condition_at(self.fc, self.parameter, float(value))
         if not self.exact:
             return np.eye(_N), self._build(fc, exact=False).A
         In, An, _ = (longitudinal_implicit if self.axis == "longitudinal"
@@ -342,39 +382,101 @@ def _eigvals(A: np.ndarray) -> np.ndarray:
 
 # -- branch tracking --------------------------------------------------------------
 
-def _best_perm(cost: np.ndarray) -> np.ndarray:
-    """Index of the permutation minimising sum_j cost[..., j, perm[j]]."""
-    total = cost[..., np.arange(_N), _PERMS].sum(axis=-1)  # (..., 24)
-    return np.argmin(total, axis=-1)
+@functools.cache
+def _permutations(n: int) -> np.ndarray:
+    return np.array(list(itertools.permutations(range(n)))).reshape(-1, n)  # (n!, n)
+
+
+def _assign(cost: np.ndarray) -> np.ndarray:
+    """Permutations (..., n) minimising sum_j cost[..., j, perm[j]] (cost (..., n, n)).
+
+    Up to ``_ENUMERATE_MAX`` roots all n! permutations are evaluated at once; beyond,
+    ``scipy.optimize.linear_sum_assignment`` solves each matching (the same optimum).
+    """
+    n = cost.shape[-1]
+    if n <= _ENUMERATE_MAX:
+        perms = _permutations(n)
+        total = cost[..., np.arange(n), perms].sum(axis=-1)  # (..., n!)
+        return perms[np.argmin(total, axis=-1)]
+    from scipy.optimize import linear_sum_assignment  # deferred: `import flightdyn` stays light
+
+    flat = cost.reshape(-1, n, n)
+    out = np.array([linear_sum_assignment(c)[1] for c in flat])
+    return out.reshape(cost.shape[:-1])
 
 
 def _track(raw: np.ndarray, ref: np.ndarray | None = None) -> np.ndarray:
     """Column order (N, n) with raw[i, order[i]] one continuous root per column.
 
     Consecutive points are matched by the permutation of least total squared
-    distance (all 24 evaluated at once over the sweep); the relative permutations are
+    distance (all evaluated at once over the sweep); the relative permutations are
     then composed. With ``ref`` (n,) the first point's columns follow ``ref``.
     """
-    n_pts = raw.shape[0]
-    start = 0
-    if ref is not None:  # raw[0, perm[j]] ~ ref[j]
-        start = int(_best_perm(np.abs(raw[0][None, :] - ref[:, None]) ** 2))
-    idx = np.full(n_pts, start)
+    n_pts, n = raw.shape
+    start = np.arange(n)
+    if ref is not None:  # raw[0, start[j]] ~ ref[j]
+        start = _assign(np.abs(raw[0][None, :] - ref[:, None]) ** 2)
+    order = np.empty((n_pts, n), dtype=int)
+    order[:] = start
     if n_pts > 1:
         d = np.abs(raw[1:, None, :] - raw[:-1, :, None]) ** 2  # d[i, j, k]: j at i -> k at i+1
         # where every root's nearest successor has its own index the identity is optimal
         # (each term of any other permutation's sum is at least the diagonal one)
-        rel = np.zeros(n_pts - 1, dtype=int)
-        todo = np.flatnonzero(np.any(np.argmin(d, axis=2) != np.arange(_N), axis=1))
+        rel = np.tile(np.arange(n), (n_pts - 1, 1))
+        todo = np.flatnonzero(np.any(np.argmin(d, axis=2) != np.arange(n), axis=1))
         if todo.size:
-            rel[todo] = _best_perm(d[todo])
+            rel[todo] = _assign(d[todo])
         cur = start
-        changes = np.flatnonzero(rel) + 1
+        changes = np.flatnonzero(np.any(rel != np.arange(n), axis=1)) + 1
         for k, i in enumerate(changes):
-            cur = _COMPOSE[cur][rel[i - 1]]
+            cur = rel[i - 1][cur]  # column c: raw index cur[c] at i-1 -> rel[cur[c]] at i
             end = changes[k + 1] if k + 1 < len(changes) else n_pts
-            idx[i:end] = cur
-    return _PERMS[idx]
+            order[i:end] = cur
+    return order
+
+
+def _stack(eigenvalues, name: str) -> np.ndarray:
+    try:
+        lam = np.asarray(eigenvalues, dtype=complex)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected an (N, n) array of eigenvalues [1/s]") from None
+    if lam.ndim != 2 or lam.size == 0:
+        raise InputError(f"{name}: expected a non-empty (N, n) array of eigenvalues "
+                         f"(one row per parameter value), got shape {lam.shape}")
+    if not np.all(np.isfinite(lam)):
+        raise InputError(f"{name}: contains a non-finite eigenvalue")
+    return lam
+
+
+def track_roots(eigenvalues, first=None) -> np.ndarray:
+    """The rows of an eigenvalue stack with their columns permuted to continuous branches.
+
+    Consecutive rows are matched by the permutation of least total squared distance
+    (the rule of :func:`sweep`), so each column follows one root through the family
+    (through coalescence on the real axis and splitting off it), whatever order the
+    eigenvalue solver returned.
+
+    Parameters
+    ----------
+    eigenvalues : array_like, shape (N, n), complex
+        Roots of a family of plants A(p_0), ..., A(p_{N-1}) [1/s], each row in any order
+        (``np.linalg.eigvals`` of a stack); any n.
+    first : array_like, shape (n,), optional
+        Roots in the wanted column order at the first row (e.g. named roots); the
+        columns of row 0 are matched to them. Default: row 0 as given.
+
+    Returns
+    -------
+    ndarray, shape (N, n), complex
+        The same roots, each row permuted; column k is one continuous branch.
+    """
+    raw = _stack(eigenvalues, "eigenvalues")
+    ref = None
+    if first is not None:
+        ref = np.asarray(first, dtype=complex).reshape(-1)
+        if ref.size != raw.shape[1]:
+            raise InputError(f"first: {ref.size} roots, but the rows have {raw.shape[1]}")
+    return np.take_along_axis(raw, _track(raw, ref), axis=1)
 
 
 # -- mode names -------------------------------------------------------------------
@@ -382,7 +484,7 @@ def _track(raw: np.ndarray, ref: np.ndarray | None = None) -> np.ndarray:
 def _names_at(family: _Family, A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Names per column at one point by fd.modes, and the columns in fd.modes order."""
     roots, names = mode_roots(modes(family.state_space(A)))
-    perm = _PERMS[_best_perm(np.abs(lam[None, :] - roots[:, None]) ** 2)]  # mode root k -> col
+    perm = _assign(np.abs(lam[None, :] - roots[:, None]) ** 2)  # mode root k -> col
     out = np.empty(_N, dtype=object)
     out[perm] = names
     return out.astype(str), perm
@@ -390,41 +492,70 @@ def _names_at(family: _Family, A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarr
 
 def _partners(lam: np.ndarray, pair: np.ndarray) -> np.ndarray:
     """(N, n) column of the conjugate partner of each paired root, -1 for a real root."""
+    n = lam.shape[1]
     d = np.abs(lam[:, :, None] - np.conj(lam[:, None, :]))  # d[i, j, k] = |l_j - conj l_k|
-    ok = pair[:, :, None] & pair[:, None, :] & ~np.eye(_N, dtype=bool)[None]
+    ok = pair[:, :, None] & pair[:, None, :] & ~np.eye(n, dtype=bool)[None]
     d = np.where(ok, d, np.inf)
     part = np.argmin(d, axis=2)
     return np.where(pair, part, -1)
 
 
-def _combined(a: str, b: str, axis: str) -> str:
+def _combined(a: str, b: str) -> str:
     """Name of a pair formed from two real roots of different modes a and b."""
-    if axis == "longitudinal":
+    if {a, b} <= _LONGITUDINAL_MODES:
         return "third oscillatory"  # Fig. 5.7
     if {a, b} == {"roll", "spiral"}:
         return "roll-spiral"
-    return "oscillatory"
+    return "-".join(sorted((a, b)))  # e.g. 'roll-washout': the two roots that coupled
 
 
-def _tracked_names(lam: np.ndarray, pair: np.ndarray, first: np.ndarray,
-                   axis: str) -> np.ndarray:
+def _tracked_names(lam: np.ndarray, pair: np.ndarray, first) -> np.ndarray:
     """Names (N, n): ``first`` carried along each column, changed only where two real
     roots of different modes form a pair (the naming rule of the module docstring)."""
-    n_pts = lam.shape[0]
-    names = np.empty((n_pts, _N), dtype="<U20")
-    part = _partners(lam, pair)
+    n_pts, n = lam.shape
     cur = [str(x) for x in first]
+    names = np.empty((n_pts, n), dtype=f"<U{max(40, 2 * max(map(len, cur)) + 1)}")
+    part = _partners(lam, pair)
     rows = np.flatnonzero(np.any(part[1:] != part[:-1], axis=1)) + 1
     start = 0
     for i in rows:
         names[start:i] = cur
-        for j in range(_N):
+        for j in range(n):
             k = int(part[i, j])
             if k > j and part[i - 1, j] != k and cur[j] != cur[k]:  # a new pair of two modes
-                cur[j] = cur[k] = _combined(cur[j], cur[k], axis)
+                cur[j] = cur[k] = _combined(cur[j], cur[k])
         start = i
     names[start:] = cur
     return names
+
+
+def tracked_names(eigenvalues, first) -> np.ndarray:
+    """Mode names along tracked branches, by the naming rule of this module.
+
+    ``first`` names the columns at the first row; each column keeps its name, except
+    where two real roots of *different* modes form a complex pair: both then take the
+    combined name ('third oscillatory' for two longitudinal modes, Fig. 5.7;
+    'roll-spiral' for the roll and spiral roots; otherwise the two names joined in
+    alphabetical order, e.g. 'roll-washout'). A pair that splits keeps its name on both
+    real roots. Whether a root is one of a pair is decided by
+    :func:`flightdyn.modal.classify_roots`.
+
+    Parameters
+    ----------
+    eigenvalues : array_like, shape (N, n), complex
+        Tracked roots [1/s] (:func:`track_roots`): column k one branch.
+    first : sequence of str, length n
+        Name of each column at the first row (e.g. from :func:`flightdyn.mode_roots`).
+
+    Returns
+    -------
+    ndarray, shape (N, n), str
+    """
+    lam = _stack(eigenvalues, "eigenvalues")
+    if isinstance(first, str) or len(first) != lam.shape[1]:
+        raise InputError(f"first: expected {lam.shape[1]} names, one per column, got "
+                         f"{first!r}")
+    return _tracked_names(lam, classify_roots(lam)[0], first)
 
 
 def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = None,
@@ -445,7 +576,7 @@ def _locus_arrays(family: _Family, values: np.ndarray, ref: np.ndarray | None = 
     else:
         first = ref_names
     osc = classify_roots(lam)[0]
-    names = _tracked_names(lam, osc, first, family.axis)
+    names = _tracked_names(lam, osc, first)
     return A, lam, osc, names
 
 
@@ -511,7 +642,8 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
 
     The range is sampled at ``n`` points and the roots tracked (:func:`sweep`);
     every interval where a root changes character is refined with ``brentq`` to
-    1e-10 on a continuous function of the parameter that changes sign there:
+    1e-10 (:func:`refine_root`) on a continuous function of the parameter that
+    changes sign there (:func:`event_function`):
 
     * critical damping (a pair meets the real axis): the discriminant of the
       characteristic polynomial (Eq. 5.53 / 5.92), prod_{i<j} (lambda_i - lambda_j)^2,
@@ -607,14 +739,14 @@ def tracked_modes(locus: Locus, plant_modes, value: float) -> tuple[Mode, ...]:
                          f"{locus.eigenvalues.shape[1]}")
     i = int(np.argmin(np.abs(locus.values - v)))
     lam = locus.eigenvalues[i]
-    perm = _PERMS[_best_perm(np.abs(lam[None, :] - roots[:, None]) ** 2)]  # root k -> column
+    perm = _assign(np.abs(lam[None, :] - roots[:, None]) ** 2)  # root k -> column
     names = locus.mode_names[i]
     out, k = [], 0
     for m in ms:
         cols = perm[k:k + len(m.roots)]
         k += len(m.roots)
         got = {str(names[c]) for c in cols}
-        name = got.pop() if len(got) == 1 else _combined(*sorted(got), locus.axis)
+        name = got.pop() if len(got) == 1 else _combined(*sorted(got))
         out.append(dataclasses.replace(m, name=name))
     out.sort(key=lambda m: (_ORDER.index(m.name) if m.name in _ORDER else len(_ORDER),
                             -abs(m.eigenvalue)))
@@ -680,9 +812,68 @@ def _roots_at(family: _Family, p: float) -> np.ndarray:
 _FUNCTIONS = {"coalescence": _discriminant, "real": _constant_coefficient, "pair": _hurwitz}
 
 
-def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
+def event_function(kind: str):
+    """The continuous function of the roots that changes sign at an event of ``kind``.
+
+    * ``'coalescence'`` (critical damping: a pair meets the real axis): the
+      discriminant prod_{i<j} (lambda_i - lambda_j)^2 of the characteristic polynomial
+      (Eq. 5.53 / 5.92), whose sign is (-1)^(number of pairs);
+    * ``'real'`` (a real root crosses zero): prod lambda_i = (-1)^n a0 = det A;
+    * ``'pair'`` (a pair crosses the imaginary axis): the Hurwitz determinant
+      Delta_{n-1}, for n = 4 a3 a2 a1 - a1^2 - a3^2 a0 (Routh-Hurwitz), otherwise
+      Orlando's prod_{i<j} (lambda_i + lambda_j) (zero when two roots sum to zero).
+
+    Parameters
+    ----------
+    kind : {'coalescence', 'real', 'pair'}
+
+    Returns
+    -------
+    callable
+        f(eigenvalues (n,) complex [1/s]) -> float.
+    """
+    if kind not in _FUNCTIONS:
+        raise InputError(f"kind: expected one of {', '.join(map(repr, _FUNCTIONS))}, "
+                         f"got {kind!r}")
+    return _FUNCTIONS[kind]
+
+
+def refine_root(f, a: float, b: float, fa: float | None = None,
+                fb: float | None = None) -> float | None:
+    """The root of a continuous f in the bracket [a, b], to the tolerance of
+    :func:`critical_values` (``scipy.optimize.brentq``, absolute ``XTOL`` = 1e-10,
+    relative 4 eps).
+
+    Parameters
+    ----------
+    f : callable
+        f(x) -> float, continuous on [a, b] (or a step: brentq then bisects to the
+        jump).
+    a, b : float
+        The bracket [parameter units].
+    fa, fb : float, optional
+        f(a) and f(b) if already known (saves two evaluations).
+
+    Returns
+    -------
+    float or None
+        ``a`` if f(a) == 0, ``b`` if f(b) == 0, the root if f changes sign, None if it
+        does not (or f(a), f(b) is not a number).
+    """
+    fa = f(a) if fa is None else fa
+    if fa == 0.0:
+        return a
+    fb = f(b) if fb is None else fb
+    if fb == 0.0:
+        return b
+    if not fa * fb < 0.0:
+        return None
     from scipy.optimize import brentq  # deferred: `import flightdyn` stays light
 
+    return brentq(f, a, b, xtol=XTOL, rtol=_RTOL)
+
+
+def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
     events = _events(la, lb)
     if not events:
         return []
@@ -693,17 +884,10 @@ def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
         def f(p):
             return func(_roots_at(family, p))
 
-        fa, fb = f(pa), f(pb)
-        root = None
-        if fa == 0.0:
-            root = pa
-        elif fb == 0.0:
-            root = pb
-        elif fa * fb < 0.0:
-            root = brentq(f, pa, pb, xtol=_XTOL, rtol=4 * np.finfo(float).eps)
+        root = refine_root(f, pa, pb)
         if root is not None:
             return [_critical(family, kind, cols, root, pa, pb, la, lb, na, nb)]
-    if depth >= _MAX_DEPTH or abs(pb - pa) <= _XTOL:  # unresolved: say so, with the bracket
+    if depth >= _MAX_DEPTH or abs(pb - pa) <= XTOL:  # unresolved: say so, with the bracket
         return [_critical(family, k, c, None, pa, pb, la, lb, na, nb) for k, c in events]
     sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
     _, lam, _, names = _locus_arrays(family, sub, ref=la, ref_names=na)
