@@ -32,7 +32,16 @@ from ._checks import number, readonly
 from .approximations import short_period_approximation
 from .derivatives import as_derivatives
 from .errors import InputError
-from .loci import CriticalValue, Locus, event_function, refine_root, track_roots, tracked_names
+from .loci import (
+    CriticalValue,
+    Locus,
+    event_function,
+    refine_root,
+    sweep_samples,
+    sweep_values,
+    track_roots,
+    tracked_names,
+)
 from .modal import Mode, classify_roots, mode_from_eigenvalue, mode_roots, modes
 from .response import Response, doublet_input, forced_response, pulse_input, step_input
 from .statespace import StateSpace, state_conversion
@@ -346,6 +355,13 @@ def frequency_response(tf: TransferFunction, w) -> FrequencyResponse:
 
 # -- input responses ------------------------------------------------------------------------
 
+def _input_response(plant, input, t, signal, x0) -> Response:
+    """forced_response of ``plant`` to ``signal()`` on ``input`` (checked first)."""
+    sys = _plant(plant)
+    _input(sys, input)
+    return forced_response(sys, t, {input: signal()}, x0=x0)
+
+
 def step_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
                   t0: float = 0.0, x0=None) -> Response:
     """Response to a step of one input: ``amplitude`` from t0 on (``fd.step_input``).
@@ -369,9 +385,7 @@ def step_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
     Response
         Exact at the grid points (zero-order hold, :func:`flightdyn.forced_response`).
     """
-    sys = _plant(plant)
-    _input(sys, input)
-    return forced_response(sys, t, {input: step_input(t, amplitude, t0)}, x0=x0)
+    return _input_response(plant, input, t, lambda: step_input(t, amplitude, t0), x0)
 
 
 def pulse_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
@@ -380,9 +394,7 @@ def pulse_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
 
     Parameters as :func:`step_response`; ``width`` [s] > 0 (``fd.pulse_input``).
     """
-    sys = _plant(plant)
-    _input(sys, input)
-    return forced_response(sys, t, {input: pulse_input(t, width, amplitude, t0)}, x0=x0)
+    return _input_response(plant, input, t, lambda: pulse_input(t, width, amplitude, t0), x0)
 
 
 def doublet_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
@@ -391,9 +403,7 @@ def doublet_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
 
     Parameters as :func:`step_response`; ``width`` [s] > 0 (``fd.doublet_input``).
     """
-    sys = _plant(plant)
-    _input(sys, input)
-    return forced_response(sys, t, {input: doublet_input(t, width, amplitude, t0)}, x0=x0)
+    return _input_response(plant, input, t, lambda: doublet_input(t, width, amplitude, t0), x0)
 
 
 # -- feedback ----------------------------------------------------------------------------
@@ -500,19 +510,6 @@ def _loop(plant, output, input, washout):
     return sys, A0, dA
 
 
-def _gains(gains) -> np.ndarray:
-    try:
-        g = np.asarray(gains, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"gains: expected a sequence of numbers, got {gains!r}") from None
-    g = g.reshape(1) if g.ndim == 0 else g
-    if g.ndim != 1 or g.size == 0:
-        raise InputError(f"gains: expected a non-empty 1-D sequence, got shape {g.shape}")
-    if not np.all(np.isfinite(g)):
-        raise InputError("gains: contains a non-finite value")
-    return g
-
-
 def _locus_arrays(sys, A0, dA, g):
     A = A0 + g[:, None, None] * dA  # the closed loop is affine in K
     raw = np.linalg.eigvals(A).astype(complex)
@@ -554,7 +551,7 @@ def gain_locus(plant: StateSpace, gains, output: str = "r", input: str = "delta_
         A0 + K dA).
     """
     sys, A0, dA = _loop(plant, output, input, washout)
-    g = _gains(gains)
+    g = sweep_values(gains, "gains")
     _, lam, osc, names = _locus_arrays(sys, A0, dA, g)
     return Locus(parameter="gain", values=readonly(g), eigenvalues=readonly(lam),
                  mode_names=readonly(names), branch_names=readonly(names[0]),
@@ -594,15 +591,7 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
         In sweep order; ``value`` is the gain.
     """
     sys, A0, dA = _loop(plant, output, input, washout)
-    try:
-        start, stop = (float(x) for x in bounds)
-    except (TypeError, ValueError):
-        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
-    if not (math.isfinite(start) and math.isfinite(stop)) or start == stop:
-        raise InputError(f"bounds: expected two different finite gains, got {bounds!r}")
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
-        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
-    g = np.linspace(start, stop, int(n))
+    g = sweep_samples(bounds, n)
     A, lam, osc, names = _locus_arrays(sys, A0, dA, g)
     _, sign = classify_roots(lam)
 
@@ -711,11 +700,7 @@ def gain_for_damping(plant: StateSpace, bounds, mode: str = "dutch roll",
     """
     sys, A0, dA = _loop(plant, output, input, washout)
     zmin, smin = number(zeta_min, "zeta_min"), number(zeta_wn_min, "zeta_wn_min")
-    try:
-        start, stop = (float(x) for x in bounds)
-    except (TypeError, ValueError):
-        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
-    g = np.linspace(start, stop, max(int(n), 3))
+    g = sweep_samples(bounds, max(int(n), 3))
     _, lam, osc, names = _locus_arrays(sys, A0, dA, g)
     cols = [c for c in range(lam.shape[1]) if names[0, c] == mode and lam[0, c].imag >= 0]
     if not cols:
@@ -847,18 +832,12 @@ def gain_for_level(plant: StateSpace, bounds, mode: str = "dutch roll", level: i
     InputError
         If no sampled gain reaches the level.
     """
-    try:
-        start, stop = (float(x) for x in bounds)
-    except (TypeError, ValueError):
-        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
-    if not (math.isfinite(start) and math.isfinite(stop)) or start == stop:
-        raise InputError(f"bounds: expected two different finite gains, got {bounds!r}")
+    g = sweep_samples(bounds, max(int(n), 3))
 
     def ok(K):
         rated = closed_loop_levels(plant, K, category, output, input, washout, aircraft_class)
         return mode in rated and rated[mode]["mode"] <= level
 
-    g = np.linspace(start, stop, max(int(n), 2))
     passing = (i for i, K in enumerate(g) if ok(K))
     i = next(passing, None)
     if i is None:

@@ -62,7 +62,7 @@ import numpy as np
 from ._checks import readonly
 from .aircraft import DATA_DIR, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import DataError, InputError
-from .loci import PARAMETERS, XTOL, condition_at, refine_root
+from .loci import PARAMETERS, XTOL, condition_at, refine_root, sweep_samples, sweep_values
 from .modal import PAIR_RTOL, classify_roots, modes
 from .statespace import lateral, longitudinal
 
@@ -902,19 +902,6 @@ def _plant(fc: FlightCondition, axis: str) -> np.ndarray:
     return (lateral(fc).scaled() if axis == "lateral" else longitudinal(fc)).A
 
 
-def _values(values, where: str) -> np.ndarray:
-    try:
-        v = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: expected a sequence of numbers") from None
-    v = v.reshape(-1) if v.ndim == 0 else v
-    if v.ndim != 1 or v.size == 0:
-        raise InputError(f"{where}: expected a non-empty 1-D sequence, got shape {v.shape}")
-    if not np.all(np.isfinite(v)):
-        raise InputError(f"{where}: values must be finite")
-    return v
-
-
 def _plants(fc, axis, names, grids):
     """Plant matrices (M, 4, 4) at the points (grids: list of (M,) arrays per name).
 
@@ -1055,7 +1042,7 @@ def flying_qualities_map(fc: FlightCondition, parameter1: str, values1, paramete
     if _axis_of(parameter2) != axis:
         raise InputError(f"parameter2: {parameter2!r} is not a {axis} parameter like "
                          f"{parameter1!r}; both must enter the same plant")
-    v1, v2 = _values(values1, "values1"), _values(values2, "values2")
+    v1, v2 = sweep_values(values1, "values1"), sweep_values(values2, "values2")
     spec = _default_criteria() if criteria is None else criteria
     cls, cat = _check_class_category(fc, aircraft_class, category, spec)
     g1, g2 = np.meshgrid(v1, v2)
@@ -1106,18 +1093,11 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
     if not isinstance(fc, FlightCondition):
         raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
     _check_parameter(parameter, "parameter")
-    try:
-        start, stop = (float(x) for x in bounds)
-    except (TypeError, ValueError):
-        raise InputError(f"bounds: expected (start, stop), two numbers, got {bounds!r}") from None
-    if not (math.isfinite(start) and math.isfinite(stop)) or start == stop:
-        raise InputError(f"bounds: expected two different finite numbers, got {bounds!r}")
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
-        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
+    values = sweep_samples(bounds, n)
+    start, stop = float(values[0]), float(values[-1])
     spec = _default_criteria() if criteria is None else criteria
     cls, cat = _check_class_category(fc, aircraft_class, category, spec)
     axis = _axis_of(parameter)
-    values = np.linspace(start, stop, int(n))
     lv, _ = _levels_stack(fc, axis, [parameter], [values], cls, cat, spec)
 
     def rate(p):

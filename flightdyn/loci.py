@@ -14,8 +14,9 @@ Building blocks for other modules (one public helper each, used by
 :func:`tracked_names` (the naming rule below, for any matrix family),
 :func:`condition_at` (a condition with one parameter changed, the static margin
 through C_m_alpha), :func:`event_function` (the continuous function of the roots that
-changes sign at an event) and :func:`refine_root` (the bracketing refinement with the
-tolerances of :func:`critical_values`, ``XTOL``).
+changes sign at an event), :func:`refine_root` (the bracketing refinement with the
+tolerances of :func:`critical_values`, ``XTOL``), and the argument checks of a sweep,
+:func:`sweep_values` and :func:`sweep_samples`.
 
 Naming rule along a sweep (tracked names)
 -----------------------------------------
@@ -86,7 +87,7 @@ from .statespace import (
 
 __all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes", "PARAMETERS",
            "track_roots", "tracked_names", "condition_at", "event_function", "refine_root",
-           "XTOL"]
+           "sweep_values", "sweep_samples", "XTOL"]
 
 #: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
 #: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
@@ -253,21 +254,67 @@ def _check_fc(fc) -> None:
         raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
 
 
-def _check_values(values) -> np.ndarray:
+def sweep_values(values, name: str = "values") -> np.ndarray:
+    """The values of a sweep as a 1-D float array (a single number: one value).
+
+    Parameters
+    ----------
+    values : array_like
+        Parameter values in sweep order (coefficients, static margins, gains).
+    name : str
+        Argument name for the error message.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+
+    Raises
+    ------
+    InputError
+        Naming ``name``: not numbers, not 1-D, empty, or a non-finite value (with its
+        index).
+    """
     try:
         v = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise InputError(f"values: expected a sequence of numbers, got {values!r}") from None
+        raise InputError(f"{name}: expected a sequence of numbers, got {values!r}") from None
     if v.ndim == 0:
         v = v.reshape(1)
     if v.ndim != 1:
-        raise InputError(f"values: expected a 1-D sequence, got shape {v.shape}")
+        raise InputError(f"{name}: expected a 1-D sequence, got shape {v.shape}")
     if v.size == 0:
-        raise InputError("values: the sweep is empty; give at least one value")
+        raise InputError(f"{name}: the sweep is empty; give at least one value")
     bad = np.flatnonzero(~np.isfinite(v))
     if bad.size:
-        raise InputError(f"values: non-finite value {float(v[bad[0]])!r} at index {bad[0]}")
+        raise InputError(f"{name}: non-finite value {float(v[bad[0]])!r} at index {bad[0]}")
     return v
+
+
+def sweep_samples(bounds, n) -> np.ndarray:
+    """``n`` equally spaced values from ``bounds[0]`` to ``bounds[1]`` (both included),
+    the sampling of :func:`critical_values` and of the other event finders.
+
+    Parameters
+    ----------
+    bounds : (float, float)
+        (start, stop), finite and different; start > stop samples downward.
+    n : int
+        Number of samples, at least 3.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        ``np.linspace(start, stop, n)``.
+
+    Raises
+    ------
+    InputError
+        Naming ``bounds`` or ``n``.
+    """
+    start, stop = _check_bounds(bounds)
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
+        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
+    return np.linspace(start, stop, int(n))
 
 
 # -- plants over a parameter ------------------------------------------------------
@@ -622,7 +669,7 @@ def sweep(fc: FlightCondition, parameter: str, values, axis: str = "longitudinal
     _check_fc(fc)
     _check_axis(axis)
     _check_parameter(parameter, axis)
-    v = _check_values(values)
+    v = sweep_values(values)
     family = _Family(fc, parameter, axis, bool(exact), float(v.min()), float(v.max()))
     return _make_locus(family, v)
 
@@ -684,10 +731,8 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
     _check_fc(fc)
     _check_axis(axis)
     _check_parameter(parameter, axis)
-    start, stop = _check_bounds(bounds)
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
-        raise InputError(f"n: expected an integer number of samples >= 3, got {n!r}")
-    values = np.linspace(start, stop, int(n))
+    values = sweep_samples(bounds, n)
+    start, stop = float(values[0]), float(values[-1])
     family = _Family(fc, parameter, axis, bool(exact), min(start, stop), max(start, stop))
     A, lam, osc, names = _locus_arrays(family, values)
     found: list[CriticalValue] = []
