@@ -555,3 +555,27 @@ def test_homework_5_master_passes_and_student_version_fails_its_first_check(tmp_
         o.get("output_type") == "error" for o in c.get("outputs", []))]
     first_check = next(i for i, c in enumerate(student.cells) if mh.CHECK in mh.tags(c))
     assert failed == [first_check]
+
+
+def test_gain_locus_names_follow_the_loci_rule(b747):
+    """Condition 9, tau = 3 s: the roll and washout roots meet on the real axis and form
+    a pair between the critical gains (K ~ -0.25 s and -2.55 s, notebook 07): by the
+    naming rule of flightdyn.loci it carries both names, 'roll-washout'; without the
+    washout the roll and spiral roots form the 'roll-spiral' pair beyond K ~ -1.18 s."""
+    lat9 = fd.lateral(b747.condition(9))
+    gains = np.linspace(0.0, -3.0, 301)
+    loc = fd.gain_locus(lat9, gains, washout=3.0)
+    i = int(np.argmin(np.abs(gains + 1.0)))  # K = -1 s
+    cols = np.flatnonzero(loc.mode_names[i] == "roll-washout")
+    assert sorted(loc.branch_names[cols]) == ["roll", "washout"]
+    # an independent check that these two columns are a complex pair of the loop there
+    lam = np.linalg.eigvals(fd.feedback(lat9, gain=gains[i], washout=3.0).A)
+    pair = loc.eigenvalues[i, cols]
+    assert abs(pair[0] - np.conj(pair[1])) < 1e-9 and abs(pair[0].imag) > 1e-3
+    assert min(np.abs(lam - pair[0])) < 1e-9
+    # beyond the second critical gain the pair splits and both real roots keep the name
+    assert set(loc.mode_names[-1, cols]) == {"roll-washout"}
+    assert np.all(loc.eigenvalues[-1, cols].imag == 0)
+    loc = fd.gain_locus(lat9, gains)
+    cols = np.flatnonzero(loc.mode_names[-1] == "roll-spiral")
+    assert sorted(loc.branch_names[cols]) == ["roll", "spiral"]

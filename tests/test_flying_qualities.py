@@ -386,3 +386,28 @@ def test_level_boundaries_through_a_change_of_mode_character(ac):
     (dr,) = [b for b in bounds if b.mode == "dutch roll" and b.to_level == 1]
     fq = fd.flying_qualities(fc.replace(Cn_r=dr.value))
     assert fq.criterion("dutch roll", "zeta_wn").value == pytest.approx(0.15, abs=1e-8)
+
+
+def test_static_margin_boundaries_on_the_directly_built_condition(ac):
+    # level_boundaries sets the static margin through flightdyn.loci.condition_at; the
+    # reference builds C_m_alpha = -C_L_alpha SM (Fig. 5.7) with fc.with_static_margin
+    fc = ac.condition(2)
+    bounds = [b for b in fd.level_boundaries(fc, "static_margin", (0.3, -0.05))
+              if b.mode == "short period"]
+    assert bounds
+    for b in bounds:
+        # sweep downward: from_level just above the value, to_level just below
+        above = fd.flying_qualities(fc.with_static_margin(b.value + 1e-7)).levels[b.mode]
+        below = fd.flying_qualities(fc.with_static_margin(b.value - 1e-7)).levels[b.mode]
+        assert (above, below) == (b.from_level, b.to_level)
+
+
+def test_map_sets_the_static_margin_after_the_lift_slope(ac):
+    # two parameters at once: SM is applied last, so C_m_alpha = -C_L_alpha(new) SM
+    fc = ac.condition(2)
+    cla, sm = np.array([4.0, 5.5, 7.0]), np.array([0.25, 0.1, -0.02])
+    fm = fd.flying_qualities_map(fc, "CL_alpha", cla, "static_margin", sm)
+    for i, s in enumerate(sm):
+        for j, a in enumerate(cla):
+            ref = fd.flying_qualities(fc.replace(CL_alpha=a).with_static_margin(s)).levels
+            assert fm.mode_levels["short period"][i, j] == ref["short period"], (a, s)

@@ -415,3 +415,146 @@ def test_locus_stability_uses_the_one_classifier(fc2):
     ms = fd.modes(plant(fc2, "static_margin", 0.0))
     assert [m.name for m in fd.neutral_modes(ms)] == ["phugoid"]
 
+
+
+# --- the public building blocks shared with control and flying_qualities -----------------
+
+def _family(p):
+    """Closed-form roots (N, 5) of a synthetic family: a pair whose |lambda| falls from 2.0
+    to 0.5 past a real root rising from 1.0 to 1.5, and a second pair; no two collide."""
+    a = -0.1 + 1j * (2.0 - 1.5 * p)       # pair A: -0.1 +/- i (2 - 1.5 p)
+    b = -1.0 - 0.5 * p + 0j               # real root B
+    c = -0.3 + 1j * 0.2 * (1.0 + p)       # pair C
+    return np.stack([a, np.conj(a), b, c, np.conj(c)], axis=1)
+
+
+def _block_matrix(roots):
+    """A real matrix with the given roots (pairs as [[s, w], [-w, s]] blocks)."""
+    n = len(roots)
+    A = np.zeros((n, n))
+    k = 0
+    while k < n:
+        r = roots[k]
+        if r.imag != 0:
+            A[k:k + 2, k:k + 2] = [[r.real, r.imag], [-r.imag, r.real]]
+            k += 2
+        else:
+            A[k, k] = r.real
+            k += 1
+    return A
+
+
+def test_track_roots_recovers_shuffled_closed_form_branches():
+    p = np.linspace(0.0, 1.0, 81)
+    true = _family(p)
+    rng = np.random.default_rng(5)
+    shuffled = np.array([row[rng.permutation(5)] for row in true])
+    assert np.array_equal(loci.track_roots(shuffled, first=true[0]), true)
+    # without ``first`` the columns follow row 0 as given
+    perm0 = [int(np.flatnonzero(true[0] == z)[0]) for z in shuffled[0]]
+    assert np.array_equal(loci.track_roots(shuffled), true[:, perm0])
+
+
+def test_track_roots_follows_eigvals_of_a_matrix_family():
+    # eigvals of a 5x5 stack (any n), against the closed-form roots the matrices were built from
+    p = np.linspace(0.0, 1.0, 41)
+    true = _family(p)
+    mats = np.array([_block_matrix(r) for r in true])
+    tracked = fd.track_roots(np.linalg.eigvals(mats), first=true[0])
+    assert np.allclose(tracked, true, atol=1e-12)
+
+
+def test_track_roots_beyond_enumeration_uses_the_same_rule():
+    # 8 roots (n! > 720): the assignment solver gives the closed-form branches too
+    p = np.linspace(0.0, 1.0, 31)
+    extra = np.stack([-2.0 + 1j * (0.5 + p), -2.0 - 1j * (0.5 + p), -4.0 + 2 * p], axis=1)
+    true = np.concatenate([_family(p), extra], axis=1)
+    rng = np.random.default_rng(1)
+    shuffled = np.array([row[rng.permutation(8)] for row in true])
+    assert np.array_equal(fd.track_roots(shuffled, first=true[0]), true)
+
+
+def _coalescing(c, first_real=True):
+    """Columns of s^2 + 2 s + c (roots -1 -/+ sqrt(1 - c), a pair for c > 1) and -5."""
+    lam = np.empty((len(c), 3), dtype=complex)
+    d = np.sqrt(np.abs(1.0 - c))
+    real = c < 1.0
+    lam[:, 0] = np.where(real, -1.0 - d, -1.0 + 1j * d)
+    lam[:, 1] = np.where(real, -1.0 + d, -1.0 - 1j * d)
+    lam[:, 2] = -5.0
+    return lam
+
+
+@pytest.mark.parametrize("parents, joined", [
+    (("roll", "spiral"), "roll-spiral"),           # lateral roll + spiral
+    (("short period", "phugoid"), "third oscillatory"),  # Fig. 5.7
+    (("spiral", "washout"), "spiral-washout"),      # any other couple: both names
+    (("washout", "roll"), "roll-washout"),          # alphabetical
+])
+def test_tracked_names_two_modes_forming_a_pair(parents, joined):
+    c = np.linspace(0.5, 1.5, 11)  # pair forms between c = 0.9 and 1.0 (discriminant 4 - 4c)
+    names = fd.tracked_names(_coalescing(c), [*parents, "other"])
+    assert names[:5, :2].tolist() == [list(parents)] * 5     # c <= 0.9: real, own names
+    assert names[6:, :2].tolist() == [[joined, joined]] * 5  # c >= 1.1: the new pair
+    assert set(names[:, 2]) == {"other"}
+
+
+def test_tracked_names_a_split_pair_and_a_closing_mode_keep_their_name():
+    c = np.linspace(1.5, 0.5, 11)  # a pair that splits into two real roots
+    names = fd.tracked_names(_coalescing(c), ["dutch roll", "dutch roll", "washout"])
+    assert set(names[:, :2].ravel()) == {"dutch roll"}
+    c = np.linspace(0.5, 1.5, 11)  # two real roots of the same mode closing into a pair
+    names = fd.tracked_names(_coalescing(c), ["phugoid", "phugoid", "short period"])
+    assert set(names[:, :2].ravel()) == {"phugoid"}
+
+
+def test_refine_root_against_closed_forms():
+    root = fd.refine_root(lambda x: x * x - 2.0, 0.0, 2.0)
+    assert abs(root - np.sqrt(2.0)) <= loci.XTOL
+    assert fd.refine_root(lambda x: x - 1.0, 1.0, 2.0) == 1.0  # f(a) = 0
+    assert fd.refine_root(lambda x: x + 1.0, 0.0, 1.0) is None  # no sign change
+    # a step (a level that changes): bisected to the jump at 1/3
+    step = fd.refine_root(lambda x: -0.5 if x < 1.0 / 3.0 else 0.5, 0.0, 1.0)
+    assert abs(step - 1.0 / 3.0) <= 2 * loci.XTOL
+
+
+def test_event_functions_against_hand_values():
+    lam = np.array([-1.0, -2.0, -3.0, -4.0], dtype=complex)
+    # discriminant prod_{i<j} (l_i - l_j)^2 = (1 2 3 1 2 1)^2 = 144 (distinct real roots)
+    assert fd.event_function("coalescence")(lam) == pytest.approx(144.0)
+    assert fd.event_function("real")(lam) == pytest.approx(24.0)  # prod lambda = a0
+    # Hurwitz Delta_3 of a quartic = Orlando's prod_{i<j} (l_i + l_j) (sign +1 for n = 4)
+    lam = np.array([-1 + 2j, -1 - 2j, -3.0, -0.5])
+    i, j = np.triu_indices(4, 1)
+    orlando = float(np.real(np.prod(lam[i] + lam[j])))
+    assert fd.event_function("pair")(lam) == pytest.approx(orlando, rel=1e-12)
+    on_axis = np.array([1j, -1j, -3.0, -0.5])  # a pair on the imaginary axis
+    assert fd.event_function("pair")(on_axis) == pytest.approx(0.0, abs=1e-12)
+    with pytest.raises(fd.InputError, match="kind"):
+        fd.event_function("jump")
+
+
+def test_condition_at_static_margin_and_coefficient(fc2):
+    at = fd.condition_at(fc2, "static_margin", 0.1)
+    # Fig. 5.7: C_m_alpha = -C_L_alpha SM
+    assert at["Cm_alpha"] == pytest.approx(-fc2["CL_alpha"] * 0.1, rel=1e-12)
+    assert fd.condition_at(fc2, "Cn_beta", 0.2)["Cn_beta"] == 0.2
+    with pytest.raises(fd.InputError, match="parameter"):
+        fd.condition_at(fc2, "Cn_bta", 0.2)
+
+
+@pytest.mark.parametrize("values, match", [
+    ([], r"gains: the sweep is empty"),
+    ([[1.0, 2.0]], r"gains: expected a 1-D"),
+    ([0.0, np.inf], r"gains: non-finite value inf at index 1"),
+    ("abc", r"gains: expected a sequence"),
+])
+def test_sweep_values_bad_input(values, match):
+    with pytest.raises(fd.InputError, match=match):
+        loci.sweep_values(values, "gains")
+
+
+def test_sweep_samples():
+    assert loci.sweep_samples((1.0, -1.0), 5).tolist() == [1.0, 0.5, 0.0, -0.5, -1.0]
+    with pytest.raises(fd.InputError, match="n: expected an integer"):
+        loci.sweep_samples((1.0, -1.0), 2)
