@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import number, readonly
+from ._checks import array, number, readonly
 from .approximations import short_period_approximation
 from .derivatives import as_derivatives
 from .errors import InputError
@@ -332,15 +332,9 @@ def frequency_response(tf: TransferFunction, w) -> FrequencyResponse:
     if not isinstance(tf, TransferFunction):
         raise InputError(f"tf: expected a TransferFunction (fd.transfer_function), got "
                          f"{type(tf).__name__}")
-    try:
-        w = np.asarray(w, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError("w: expected a 1-D array of frequencies [rad/s]") from None
-    if w.ndim != 1 or w.size == 0:
-        raise InputError(f"w: expected a non-empty 1-D array of frequencies [rad/s], "
-                         f"got shape {w.shape}")
-    if not np.all(np.isfinite(w)) or np.any(w <= 0):
-        raise InputError("w: frequencies must be finite and positive [rad/s]")
+    w = array(w, "w", ndim=1)
+    if w.size == 0 or np.any(w <= 0):
+        raise InputError("w: expected a non-empty array of positive frequencies [rad/s]")
     if w.size > 1 and np.any(np.diff(w) <= 0):
         raise InputError("w: frequencies must be strictly increasing")
     import scipy.signal  # deferred: `import flightdyn` stays light

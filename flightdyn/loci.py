@@ -73,7 +73,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import items_of, number, readonly
+from ._checks import array, items_of, number, readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
 from .modal import Mode, classify_roots, mode_roots, modes
@@ -483,15 +483,10 @@ def _track(raw: np.ndarray, ref: np.ndarray | None = None) -> np.ndarray:
 
 
 def _stack(eigenvalues, name: str) -> np.ndarray:
-    try:
-        lam = np.asarray(eigenvalues, dtype=complex)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: expected an (N, n) array of eigenvalues [1/s]") from None
-    if lam.ndim != 2 or lam.size == 0:
+    lam = array(eigenvalues, name, ndim=2, dtype=complex)
+    if lam.size == 0:
         raise InputError(f"{name}: expected a non-empty (N, n) array of eigenvalues "
-                         f"(one row per parameter value), got shape {lam.shape}")
-    if not np.all(np.isfinite(lam)):
-        raise InputError(f"{name}: contains a non-finite eigenvalue")
+                         "(one row per parameter value)")
     return lam
 
 
