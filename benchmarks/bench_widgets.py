@@ -6,7 +6,7 @@ For each explorer of :mod:`flightdyn.widgets` (Agg canvas, the Image fallback) a
 slider is "dragged" through a sequence of nearby values; per value it times, rounds
 interleaved so that machine load hits all of them alike:
 
-* compute: ``explorer.compute()`` alone (flightdyn's physics for the new value);
+* compute: ``Explorer.compute(params)`` alone (flightdyn's physics for the new value);
 * update (draw): compute + put the data in the same artists + ``figure.canvas.draw()``;
 * update (blit): compute + artists + restore the cached background and
   ``draw_artist`` the changing artists (what the explorers do on a slider move);
@@ -23,7 +23,6 @@ and that the current-root marker holds the computed roots, and exits non-zero if
 from __future__ import annotations
 
 import argparse
-import copy
 import os
 import statistics
 import sys
@@ -59,23 +58,29 @@ def _cases():
     ]
 
 
-def _set(ex, name, value):
-    """Set a control without firing the explorer's own update."""
-    ex._suspend = True
+def _params(ex, name, value):
+    """The explorer's params with control ``name`` at ``value`` (nothing updated)."""
+    w = ex.controls[name]
+    w.unobserve(ex._on_change, names="value")
     try:
-        ex.controls[name].value = float(value)
+        w.value = float(value)
+        return ex.params()
     finally:
-        ex._suspend = False
+        w.observe(ex._on_change, names="value")
 
 
 def _rebuild(ex, state):
-    """A new figure with the explorer's plots built from scratch, drawn once."""
-    other = copy.copy(ex)
-    size = tuple(ex.figure.get_size_inches())
-    other.figure = plotting.new_figure(figsize=size)
-    other._build(state)
-    other.figure.canvas.draw()
-    return other.figure
+    """A new figure with the explorer's plots built from scratch, drawn once (the
+    explorer's own build() on a fresh Figure: its plot attributes are restored after)."""
+    keep = dict(vars(ex))
+    fig = plotting.new_figure(figsize=tuple(ex.figure.get_size_inches()), layout="none")
+    try:
+        ex.build(fig, state)
+        fig.canvas.draw()
+    finally:
+        vars(ex).clear()
+        vars(ex).update(keep)
+    return fig
 
 
 def bench(label, make, control, values, rounds):
@@ -88,25 +93,25 @@ def bench(label, make, control, values, rounds):
     for _ in range(rounds):
         v = values[k % len(values)]
         k += 1
-        _set(ex, control, v)
+        p = _params(ex, control, v)
         t0 = time.perf_counter()
-        state = ex.compute()
+        state = ex.compute(p)
         times["compute"].append(time.perf_counter() - t0)
 
         v = values[k % len(values)]
         k += 1
-        _set(ex, control, v)
+        p = _params(ex, control, v)
         t0 = time.perf_counter()
-        ex._apply(ex.compute())
+        ex.draw(ex.compute(p))
         canvas.draw()  # a full draw; the draw event re-caches the background
         times["draw"].append(time.perf_counter() - t0)
 
         v = values[k % len(values)]
         k += 1
-        _set(ex, control, v)
+        p = _params(ex, control, v)
         t0 = time.perf_counter()
-        state = ex.compute()
-        ex._apply(state)
+        state = ex.compute(p)
+        ex.draw(state)
         how = ex.redraw()  # blit (or a full draw if limits changed)
         times["blit"].append(time.perf_counter() - t0)
         hows.append(how)
@@ -118,7 +123,7 @@ def bench(label, make, control, values, rounds):
                 ok = False
         marker = _current_marker(ex)
         if marker is not None:
-            want = np.sort_complex(np.asarray(state["roots"], dtype=complex))
+            want = np.sort_complex(np.asarray(state.roots, dtype=complex))
             got = marker.get_offsets()
             got = np.sort_complex(got[:, 0] + 1j * got[:, 1])
             if not np.allclose(got, want, atol=1e-12):
@@ -130,7 +135,7 @@ def bench(label, make, control, values, rounds):
         times["png"].append(time.perf_counter() - t0)
 
         t0 = time.perf_counter()
-        _rebuild(ex, ex.compute())
+        _rebuild(ex, ex.compute(p))
         times["rebuild"].append(time.perf_counter() - t0)
     med = {key: statistics.median(val) for key, val in times.items()}
     ex.close()

@@ -313,7 +313,8 @@ def test_explorer_labels_do_not_overlap(fc2):
     """Issue 12: zeta-ray labels ran together ('0.20.1'), critical numbers too ('23')."""
     from flightdyn import widgets
 
-    for ex in (widgets.longitudinal_explorer(), widgets.lateral_explorer(Cn_beta=0.5)):
+    for ex in (widgets.longitudinal_explorer(backend="image"),
+               widgets.lateral_explorer(Cn_beta=0.5, backend="image")):
         fig = ex.figure
         fig.canvas.draw()
         r = fig.canvas.get_renderer()
