@@ -35,7 +35,7 @@ from .errors import InputError
 from .loci import (
     CriticalValue,
     Locus,
-    event_function,
+    critical_events,
     refine_root,
     sweep_samples,
     sweep_values,
@@ -562,12 +562,13 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
 
     The counterpart of :func:`flightdyn.critical_values` for the gain K of
     :func:`feedback`: the gains between ``bounds`` are sampled at ``n`` points and the
-    roots tracked (:func:`gain_locus`); each interval where the number of complex
-    roots or of unstable roots changes is refined (:func:`flightdyn.loci.refine_root`,
-    ``brentq`` to 1e-10) on the functions of :func:`flightdyn.loci.event_function`:
-    the discriminant of the characteristic polynomial (critical damping), det A (a
-    real root crossing zero) or the Hurwitz determinant (a pair crossing the
-    imaginary axis).
+    roots tracked (:func:`gain_locus`); the events are found and refined by
+    :func:`flightdyn.loci.critical_events`, the engine of the coefficient sweeps:
+    ``brentq`` to 1e-10 on the discriminant of the characteristic polynomial
+    (critical damping), det A (a real root crossing zero) or the Hurwitz determinant
+    (a pair crossing the imaginary axis); an interval with more than one event is
+    subdivided, and an event that cannot be isolated is returned with
+    ``resolved=False`` and its bracket.
 
     Parameters
     ----------
@@ -586,48 +587,12 @@ def gain_critical_values(plant: StateSpace, bounds, output: str = "r",
     """
     sys, A0, dA = _loop(plant, output, input, washout)
     g = sweep_samples(bounds, n)
-    A, lam, osc, names = _locus_arrays(sys, A0, dA, g)
-    _, sign = classify_roots(lam)
+    _, lam, _, names = _locus_arrays(sys, A0, dA, g)
 
     def roots(K):
-        return np.linalg.eigvals(A0 + K * dA).astype(complex)
+        return np.linalg.eigvals(A0 + K[:, None, None] * dA)  # the loop is affine in K
 
-    found = []
-    for i in range(len(g) - 1):
-        checks = []
-        if osc[i].sum() != osc[i + 1].sum():
-            checks.append(("critical damping", None))
-        ua, ub = sign[i] > 0, sign[i + 1] > 0
-        for c in np.flatnonzero(ua != ub):
-            checks.append(("real" if not (osc[i, c] or osc[i + 1, c]) else "pair", c))
-        seen = set()
-        for kind, arg in checks:
-            func = event_function("coalescence" if kind == "critical damping" else kind)
-            if (kind, func) in seen:
-                continue
-            seen.add((kind, func))
-            K = refine_root(lambda x, f=func: f(roots(x)), g[i], g[i + 1])
-            if K is None:
-                continue
-            r = roots(K)
-            if kind == "critical damping":
-                changed = np.flatnonzero(osc[i] != osc[i + 1])
-                c = int(changed[0])
-                was_pair = bool(osc[i, c])
-                mode = str((names[i] if was_pair else names[i + 1])[c])
-                near = complex(r[np.argmin(np.abs(r - lam[i, c]))])
-                found.append(CriticalValue(float(K), "critical damping", mode,
-                                           "pair becomes real" if was_pair else "pair forms",
-                                           complex(near.real, 0.0)))
-            else:
-                c = int(arg)
-                stable_a = lam[i, c].real < 0
-                mode = str((names[i] if stable_a else names[i + 1])[c])
-                near = complex(r[np.argmin(np.abs(r - lam[i, c]))])
-                found.append(CriticalValue(float(K), "stability boundary", mode,
-                                           "becomes unstable" if stable_a else "becomes stable",
-                                           complex(0.0, abs(near.imag))))
-    return found
+    return critical_events(roots, g, lam, names)
 
 
 def closed_loop_modes(plant: StateSpace, gain: float, output: str = "r",

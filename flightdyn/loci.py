@@ -15,7 +15,8 @@ Building blocks for other modules (one public helper each, used by
 :func:`condition_at` (a condition with one parameter changed, the static margin
 through C_m_alpha), :func:`event_function` (the continuous function of the roots that
 changes sign at an event), :func:`refine_root` (the bracketing refinement with the
-tolerances of :func:`critical_values`, ``XTOL``), and the argument checks of a sweep,
+tolerances of :func:`critical_values`, ``XTOL``), :func:`critical_events` (the event
+finder of :func:`critical_values` for any tracked family), and the argument checks of a sweep,
 :func:`sweep_values` and :func:`sweep_samples`.
 
 Naming rule along a sweep (tracked names)
@@ -87,7 +88,7 @@ from .statespace import (
 
 __all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes", "PARAMETERS",
            "track_roots", "tracked_names", "condition_at", "event_function", "refine_root",
-           "sweep_values", "sweep_samples", "XTOL"]
+           "critical_events", "sweep_values", "sweep_samples", "XTOL"]
 
 #: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
 #: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
@@ -729,13 +730,59 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
     values = sweep_samples(bounds, n)
     start, stop = float(values[0]), float(values[-1])
     family = _Family(fc, parameter, axis, bool(exact), min(start, stop), max(start, stop))
-    A, lam, osc, names = _locus_arrays(family, values)
+    _, lam, _, names = _locus_arrays(family, values)
+
+    def roots(v):
+        return _eigvals(family.scaled(family.matrices(v)))
+
+    return _critical_events(roots, values, lam, names)
+
+
+def critical_events(roots, values, eigenvalues, names) -> list[CriticalValue]:
+    """Critical damping and stability boundaries along a tracked family of plants.
+
+    The engine of :func:`critical_values`, for any family of plant matrices (the gain
+    loci of :mod:`flightdyn.control` use it): every interval of ``values`` where a root
+    changes character is refined with :func:`refine_root` on the function of
+    :func:`event_function` for the event; an interval holding more than one event is
+    subdivided into 8 and tracked again (:func:`track_roots`, :func:`tracked_names`),
+    up to 8 times; what still cannot be isolated is returned with ``resolved=False``
+    and its bracket.
+
+    Parameters
+    ----------
+    roots : callable
+        roots(v) -> (M, n) complex: the eigenvalues [1/s] of the plants at the
+        parameter values v (an (M,) array), each row in any order.
+    values : array_like, shape (N,)
+        The sampled parameter values, in sweep order.
+    eigenvalues : array_like, shape (N, n), complex
+        The tracked roots at ``values`` (columns continuous, :func:`track_roots`).
+    names : array_like, shape (N, n), str
+        Their tracked names (:func:`tracked_names`).
+
+    Returns
+    -------
+    list of CriticalValue
+        In sweep order; ``mode`` is the tracked name of the branch (on the oscillatory
+        side for critical damping, on the stable side for a stability boundary).
+    """
+    v = sweep_values(values)
+    lam = _stack(eigenvalues, "eigenvalues")
+    nm = np.asarray(names, dtype=str)
+    if lam.shape[0] != v.size or nm.shape != lam.shape:
+        raise InputError(f"eigenvalues, names: expected shape ({v.size}, n) for "
+                         f"{v.size} values, got {lam.shape} and {nm.shape}")
+    return _critical_events(roots, v, lam, nm)
+
+
+def _critical_events(roots, values, lam, names) -> list[CriticalValue]:
     found: list[CriticalValue] = []
     for i in range(len(values) - 1):
         if _events(lam[i], lam[i + 1]):
-            found.extend(_refine(family, values[i], values[i + 1], lam[i], lam[i + 1],
+            found.extend(_refine(roots, values[i], values[i + 1], lam[i], lam[i + 1],
                                  names[i], names[i + 1], 0))
-    sign = 1.0 if stop > start else -1.0
+    sign = 1.0 if values[-1] > values[0] else -1.0
     found.sort(key=lambda c: sign * (c.value if c.resolved else 0.5 * sum(c.bracket)))
     return found
 
@@ -845,8 +892,8 @@ def _hurwitz(lam: np.ndarray) -> float:
     return float(np.real(np.prod(lam[i] + lam[j])))
 
 
-def _roots_at(family: _Family, p: float) -> np.ndarray:
-    return _eigvals(family.scaled(family.matrices(np.array([p]))))[0]
+def _roots_at(roots, p: float) -> np.ndarray:
+    return np.asarray(roots(np.array([float(p)])), dtype=complex)[0]
 
 
 _FUNCTIONS = {"coalescence": _discriminant, "real": _constant_coefficient, "pair": _hurwitz}
@@ -913,7 +960,7 @@ def refine_root(f, a: float, b: float, fa: float | None = None,
     return brentq(f, a, b, xtol=XTOL, rtol=_RTOL)
 
 
-def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
+def _refine(roots, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
     events = _events(la, lb)
     if not events:
         return []
@@ -922,23 +969,25 @@ def _refine(family, pa, pb, la, lb, na, nb, depth) -> list[CriticalValue]:
         func = _FUNCTIONS[kind]
 
         def f(p):
-            return func(_roots_at(family, p))
+            return func(_roots_at(roots, p))
 
         root = refine_root(f, pa, pb)
         if root is not None:
-            return [_critical(family, kind, cols, root, pa, pb, la, lb, na, nb)]
+            return [_critical(roots, kind, cols, root, pa, pb, la, lb, na, nb)]
     if depth >= _MAX_DEPTH or abs(pb - pa) <= XTOL:  # unresolved: say so, with the bracket
-        return [_critical(family, k, c, None, pa, pb, la, lb, na, nb) for k, c in events]
+        return [_critical(roots, k, c, None, pa, pb, la, lb, na, nb) for k, c in events]
     sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
-    _, lam, _, names = _locus_arrays(family, sub, ref=la, ref_names=na)
+    raw = np.asarray(roots(sub), dtype=complex)
+    lam = np.take_along_axis(raw, _track(raw, la), axis=1)  # columns follow la
+    names = _tracked_names(lam, classify_roots(lam)[0], na)
     out = []
     for i in range(_SUBDIVIDE):
-        out.extend(_refine(family, sub[i], sub[i + 1], lam[i], lam[i + 1], names[i],
+        out.extend(_refine(roots, sub[i], sub[i + 1], lam[i], lam[i + 1], names[i],
                            names[i + 1], depth + 1))
     return out
 
 
-def _critical(family, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue:
+def _critical(roots, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue:
     """The event ``kind`` of columns ``cols`` at ``root`` (None: unresolved in [pa, pb])."""
     c = cols[0]
     bracket = (float(pa), float(pb))
@@ -947,7 +996,7 @@ def _critical(family, kind, cols, root, pa, pb, la, lb, na, nb) -> CriticalValue
     else:
         t = 0.0 if pb == pa else (root - pa) / (pb - pa)
         guess = la[c] + t * (lb[c] - la[c])
-        lam = _roots_at(family, root)
+        lam = _roots_at(roots, root)
         at = complex(lam[np.argmin(np.abs(lam - guess))])
         at = at.conjugate() if at.imag < 0 else at
     value = math.nan if root is None else float(root)

@@ -558,3 +558,28 @@ def test_sweep_samples():
     assert loci.sweep_samples((1.0, -1.0), 5).tolist() == [1.0, 0.5, 0.0, -0.5, -1.0]
     with pytest.raises(fd.InputError, match="n: expected an integer"):
         loci.sweep_samples((1.0, -1.0), 2)
+
+
+def test_critical_events_on_a_closed_form_family():
+    # s^2 - 2 p s + 1 (roots p +/- sqrt(p^2 - 1)) and s - (p - 0.5), p from -0.8 to 1.5:
+    # the pair crosses the imaginary axis at p = 0 (Re = p), the real root crosses zero at
+    # p = 0.5, and the pair meets the real axis at p = 1 (double root s = 1)
+    def roots(v):
+        v = np.asarray(v, dtype=float)
+        A = np.zeros((v.size, 3, 3))
+        A[:, 0, 1], A[:, 1, 0], A[:, 1, 1] = 1.0, -1.0, 2.0 * v  # companion form
+        A[:, 2, 2] = v - 0.5
+        return np.linalg.eigvals(A)
+
+    p = np.linspace(-0.8, 1.5, 46)  # no sample on an event
+    lam = fd.track_roots(roots(p), first=[-0.8 + 0.6j, -0.8 - 0.6j, -1.3])
+    names = fd.tracked_names(lam, ["pair", "pair", "real"])
+    found = loci.critical_events(roots, p, lam, names)
+    got = [(c.kind, c.mode, c.direction) for c in found]
+    assert got == [("stability boundary", "pair", "becomes unstable"),
+                   ("stability boundary", "real", "becomes unstable"),
+                   ("critical damping", "pair", "pair becomes real")]
+    assert [c.value for c in found] == pytest.approx([0.0, 0.5, 1.0], abs=1e-9)
+    assert found[0].eigenvalue == pytest.approx(1j, abs=1e-9)  # i omega, omega = 1
+    assert found[2].eigenvalue.real == pytest.approx(1.0, abs=1e-4)  # double root (sqrt-sensitive)
+    assert all(c.bracket[0] <= c.value <= c.bracket[1] for c in found)
