@@ -75,6 +75,7 @@ from .loci import (
     CriticalValue,
     Locus,
     condition_at,
+    critical_events,
     critical_values,
     event_function,
     refine_root,
@@ -186,6 +187,7 @@ __all__ = [
     # parameter loci
     "PARAMETERS", "Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes",
     "track_roots", "tracked_names", "condition_at", "event_function", "refine_root",
+    "critical_events",
     # flying qualities (MIL-F-8785C levels)
     "flying_qualities", "flying_qualities_map", "level_boundaries", "rate_mode",
     "load_criteria", "format_criteria_table", "format_level_summary", "FlyingQualities",
