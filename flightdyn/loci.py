@@ -778,7 +778,9 @@ def critical_events(roots, values, eigenvalues, names) -> list[CriticalValue]:
 
 def _critical_events(roots, values, lam, names) -> list[CriticalValue]:
     found: list[CriticalValue] = []
-    for i in range(len(values) - 1):
+    osc, right = classify_roots(lam)[0], lam.real > 0  # what _events compares, all rows
+    changed = np.any((osc[1:] != osc[:-1]) | (right[1:] != right[:-1]), axis=1)
+    for i in np.flatnonzero(changed):
         if _events(lam[i], lam[i + 1]):
             found.extend(_refine(roots, values[i], values[i + 1], lam[i], lam[i + 1],
                                  names[i], names[i + 1], 0))
