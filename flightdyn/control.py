@@ -804,6 +804,8 @@ def gain_for_level(plant: StateSpace, bounds, mode: str = "dutch roll", level: i
                          f"(category {category})")
     if i == 0:
         return float(g[0])
+    # bisection, not loci.refine_root: the answer must be on the passing side of the
+    # jump (closed_loop_levels at the returned gain rates the mode ``level``)
     lo, hi = float(g[i - 1]), float(g[i])  # lo fails, hi passes
     while abs(hi - lo) > 1e-10:
         mid = 0.5 * (lo + hi)
