@@ -498,10 +498,9 @@ def track_roots(eigenvalues, first=None) -> np.ndarray:
     (the rule of :func:`sweep`), so each column follows one root through the family
     (through coalescence on the real axis and splitting off it), whatever order the
     eigenvalue solver returned. Where a pair splits, each real root is equally far
-    from lambda and conj(lambda): the tie goes to the first permutation in
-    lexicographic order (the columns keep their raw order), in sweeps and gain loci
-    alike; both columns carry the pair's name, so only which column holds which real
-    root depends on it.
+    from lambda and conj(lambda): the tie goes to the first of the tied permutations
+    in lexicographic order, in sweeps and gain loci alike; both columns carry the
+    pair's name, so only which column holds which real root depends on it.
 
     Parameters
     ----------
