@@ -607,7 +607,9 @@ def closed_loop_modes(plant: StateSpace, gain: float, output: str = "r",
     Returns
     -------
     tuple of Mode
-        One per pair or real root, in the order of the open-loop modes.
+        One per pair or real root, in the order of the open-loop modes (a pair formed
+        from two modes at the place of the first of them, e.g. 'roll-washout' where
+        'roll' was).
     """
     sys, A0, dA = _loop(plant, output, input, washout)
     K = number(gain, "gain")
@@ -615,10 +617,18 @@ def closed_loop_modes(plant: StateSpace, gain: float, output: str = "r",
     A, lam, osc, names = _locus_arrays(sys, A0, dA, g)
     evals, vecs = np.linalg.eig(A[-1])
     out = []
+    done = set()
     for c in range(lam.shape[1]):
-        r = lam[-1, c]
-        if osc[-1, c] and r.imag < 0:
+        if c in done:
             continue  # the conjugate of a pair already listed
+        r = lam[-1, c]
+        if osc[-1, c]:
+            # a pair is listed at its first column, with its root of Im > 0 (which of the
+            # two columns holds it is a tie where the pair formed from two real roots)
+            rest = [d for d in range(c + 1, lam.shape[1]) if osc[-1, d] and d not in done]
+            d = min(rest, key=lambda e: abs(lam[-1, e] - np.conj(r)))
+            done.add(d)
+            r = r if r.imag > 0 else lam[-1, d]
         i = int(np.argmin(np.abs(evals - r)))
         v = vecs[:, i] if osc[-1, c] else vecs[:, i].real
         lam_c = r if osc[-1, c] else complex(r.real, 0.0)

@@ -579,3 +579,16 @@ def test_gain_locus_names_follow_the_loci_rule(b747):
     loc = fd.gain_locus(lat9, gains)
     cols = np.flatnonzero(loc.mode_names[-1] == "roll-spiral")
     assert sorted(loc.branch_names[cols]) == ["roll", "spiral"]
+
+
+@pytest.mark.parametrize("condition", [5, 9, 10])
+def test_closed_loop_modes_list_a_formed_pair_where_its_first_parent_was(b747, condition):
+    # K = -1.2 s, tau = 3 s: roll and washout have formed a pair; it is listed where the
+    # roll was (open-loop order dutch roll, roll, spiral, + washout), whichever of its two
+    # columns holds the root with Im > 0 (a tie where two real roots form a pair)
+    lat = fd.lateral(b747.condition(condition))
+    ms = fd.closed_loop_modes(lat, -1.2, washout=3.0)
+    assert [m.name for m in ms] == ["dutch roll", "roll-washout", "spiral"]
+    lam = np.linalg.eigvals(fd.feedback(lat, gain=-1.2, washout=3.0).A)
+    for m in ms:
+        assert np.min(np.abs(lam - m.eigenvalue)) < 1e-9 and m.eigenvalue.imag >= 0
