@@ -45,7 +45,9 @@ cell driving an explorer while the front end asks for a frame. This module does 
 subclass the canvas to lock that: each explorer serialises its own updates with a lock
 (:meth:`Explorer.update`), and the kit's supported setting is ``commsOverSubshells =
 "disabled"`` (JupyterLab 4.7's default; set it in ``overrides.json`` or Settings ->
-Kernel on 4.4-4.6). ipykernel 6 has no subshells: the question does not arise.
+Kernel on 4.4-4.6). ipykernel 6 has no subshells: the question does not arise. Tested
+by the browser test: JupyterLab 4.4 + ipykernel 6.31 (oldest stack), 4.7 + ipykernel 7.4
+with ``disabled`` (newest) and with ``perCommTarget`` (newest, FLIGHTDYN_BROWSER_COMMS).
 
 Writing a new explorer (the contract of :class:`Explorer`): see its docstring.
 """

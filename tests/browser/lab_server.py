@@ -126,7 +126,13 @@ class LabServer:
         for d in dirs.values():
             d.mkdir(parents=True, exist_ok=True)
         settings = dirs["JUPYTER_CONFIG_DIR"] / "lab" / "user-settings"
-        for rel, value in _USER_SETTINGS.items():
+        user_settings = dict(_USER_SETTINGS)
+        comms = os.environ.get("FLIGHTDYN_BROWSER_COMMS")  # e.g. perCommTarget on Lab 4.7
+        if comms:
+            user_settings["@jupyterlab/apputils-extension/kernels-settings.jupyterlab-settings"] = {
+                "commsOverSubshells": comms
+            }
+        for rel, value in user_settings.items():
             f = settings / rel
             f.parent.mkdir(parents=True, exist_ok=True)
             f.write_text(json.dumps(value))
