@@ -149,7 +149,9 @@ class ModeShapeExplorer(Explorer):
                    for c in self.aircraft]
         self.add_control("condition", W.Dropdown(options=options, value=fc.number,
                                                  description="condition"))
-        self.add_control("mode", W.Dropdown(options=names, value=mode, description="mode"))
+        # widths: the three of the first row fit the 934 px explorer box (920 px figure)
+        self.add_control("mode", W.Dropdown(options=names, value=mode, description="mode",
+                                            layout=W.Layout(width="230px")))
         self.add_control("exaggeration", W.SelectionSlider(
             options=_e_options(e), value=float(e), description="exaggeration \u00d7",
             style={"description_width": "initial"}, layout=W.Layout(width="360px")))

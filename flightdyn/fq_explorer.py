@@ -130,7 +130,7 @@ class DesignMapExplorer(Explorer):
             if not r[name][0] <= v <= r[name][1]:
                 raise InputError(f"{name}: {v!r} is outside {r[name][0]} to {r[name][1]} per rad")
             values[name] = v
-        super().__init__((10.4, 4.8), backend=backend)
+        super().__init__((9.2, 4.6), backend=backend)  # [in]: 920 px, a laptop column
         options = [(f"{c.number}: h = {c.altitude:,.0f} ft, M = {c.mach:.3g} ({c.category})",
                     c.number) for c in aircraft]
         self.add_control("condition", W.Dropdown(options=options, value=fc.number,
@@ -197,8 +197,10 @@ class DesignMapExplorer(Explorer):
             mode_table_text=fq.table(), mode_table_html=fq._repr_html_())
 
     def build(self, fig, s):
+        from matplotlib.ticker import MultipleLocator
+
         ax_map, ax_s = fig.subplots(1, 2, width_ratios=[1.15, 1.0])
-        fig.subplots_adjust(left=0.07, right=0.985, bottom=0.11, top=0.93, wspace=0.22)
+        fig.subplots_adjust(left=0.08, right=0.985, bottom=0.115, top=0.925, wspace=0.25)
         fc = s.params.fc
         self.map_plot = plot_levels.plot_design_map(
             s.level_map, ax=ax_map, loci={"Cl_beta": MAP_RANGES["Cl_beta"],
@@ -213,6 +215,7 @@ class DesignMapExplorer(Explorer):
         roots = ax_s.scatter(s.roots.real, s.roots.imag, s=60, marker="X", c=colours,
                              edgecolors="k", linewidths=0.6, zorder=4)
         ax_s.set_xlim(-1.6, 0.4)
+        ax_s.xaxis.set_major_locator(MultipleLocator(0.5))  # 920 px: ticks 0.25 apart crowd
         ax_s.set_ylim(-1.6, 1.6)
         ax_s.set_xlabel("Re λ [1/s]")
         ax_s.set_ylabel("Im λ [rad/s]")

@@ -131,3 +131,18 @@ def test_explorers_wiring_same_artists_new_data(fc2):
     y.controls["washout"].value = 0.0
     assert "no washout" in y.summary() and y.last_error is None
     y.close()
+
+
+@pytest.mark.parametrize("make", [ce.input_explorer, ce.yaw_damper_explorer])
+def test_explorers_fit_a_laptop_column(make):
+    # the browser test's laptop fit (1366 x 768, file browser open), checked from Python:
+    # figure <= 920 px (9.2 in x 100 dpi, as the widgets.py explorers) and every control
+    # row within the 934 px explorer box (tests/layout_budget.py)
+    from layout_budget import FIGURE_PX, check_fits
+
+    e = make(backend="image")
+    try:
+        fig_px, rows = check_fits(e)
+        assert fig_px == pytest.approx(FIGURE_PX) and len(rows) >= 2
+    finally:
+        e.close()

@@ -108,3 +108,18 @@ def test_bad_arguments():
         mode_shape_explorer(exaggeration=0.0, backend="image")
     with pytest.raises(InputError, match="aircraft"):
         mode_shape_explorer(aircraft=747, backend="image")
+
+
+@pytest.mark.parametrize("axis", ["longitudinal", "lateral"])
+def test_explorer_fits_a_laptop_column(axis):
+    # the browser test's laptop fit (1366 x 768, file browser open), checked from Python:
+    # figure <= 920 px (9.2 in x 100 dpi, as the widgets.py explorers) and every control
+    # row (condition, mode, exaggeration; play, time) within the 934 px explorer box
+    from layout_budget import FIGURE_PX, check_fits
+
+    ex = mode_shape_explorer(axis=axis, backend="image")
+    try:
+        fig_px, rows = check_fits(ex)
+        assert fig_px == pytest.approx(FIGURE_PX) and len(rows) == 2
+    finally:
+        ex.close()

@@ -58,3 +58,24 @@ def test_bad_arguments():
         design_map_explorer(category="D", backend="image")
     with pytest.raises(fd.InputError, match="Cl_beta"):
         design_map_explorer(Cl_beta=2.0, backend="image")
+
+
+def test_explorer_fits_a_laptop_column():
+    # the browser test's laptop fit (1366 x 768, file browser open), checked from Python:
+    # figure <= 920 px (9.2 in x 100 dpi) and every control row within the 934 px box
+    # (tests/layout_budget.py); the budget is the one widgets.LateralExplorer meets
+    from layout_budget import FIGURE_PX, check_fits
+
+    from flightdyn.widgets import LateralExplorer
+
+    ref = LateralExplorer(backend="image")
+    try:
+        check_fits(ref)
+    finally:
+        ref.close()
+    e = design_map_explorer(condition=2, backend="image")
+    try:
+        fig_px, rows = check_fits(e)
+        assert fig_px == pytest.approx(FIGURE_PX) and len(rows) == 2
+    finally:
+        e.close()
