@@ -100,6 +100,8 @@ __all__ = [
     "value_label",
     "exact_slider",
     "memo",
+    "condition_key",
+    "TABLE_STYLE",
 ]
 
 #: Slider bounds and sweep ranges. Static margin: Fig. 5.7 (0.22 to -0.05, extended

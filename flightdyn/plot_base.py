@@ -1,0 +1,362 @@
+"""What every figure of flightdyn shares: colours, labels, the plot-object base, blitting.
+
+Colours are fixed per mode name (:data:`MODE_COLORS`) and per state
+(:data:`STATE_COLORS`), so a mode has the same colour in every figure. :class:`Drawn` is
+the base of the plot objects (``update`` in place, ``animated`` artists,
+``stale_static``); :class:`BlitManager` redraws only the changing artists over a cached
+background (matplotlib's public blitting API). The figure kinds live in
+:mod:`flightdyn.plot_time` and :mod:`flightdyn.plot_splane`; :mod:`flightdyn.plotting`
+re-exports them all. Importing this module changes no global state.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+__all__ = [
+    "MODE_COLORS", "STATE_COLORS", "STATE_LABELS", "PARAMETER_LABELS", "PARAMETER_TEXT",
+    "UNSTABLE_COLOR", "GRID_COLOR", "mode_color", "state_color", "state_label",
+    "parameter_label", "status_label", "nice_ceil", "nice_step", "readable_ylim",
+    "sticky_ylim", "new_figure", "figure_png", "Drawn", "BlitManager", "as_complex", "as_xy",
+]
+
+#: Colour of each mode name (the same in every figure of the package).
+MODE_COLORS = {
+    "short period": "#1f77b4",
+    "phugoid": "#ff7f0e",
+    "third oscillatory": "#2ca02c",
+    "dutch roll": "#d62728",
+    "roll": "#9467bd",
+    "spiral": "#8c564b",
+    "roll-spiral": "#e377c2",
+    "oscillatory": "#17becf",
+    "real": "#7f7f7f",
+}
+_OTHER_COLOR = "#bcbd22"
+
+#: Colour of each state (scaled and dimensional names share one).
+STATE_COLORS = {
+    "u/u0": "#1f77b4", "u": "#1f77b4",
+    "alpha": "#d62728", "w": "#d62728",
+    "q": "#2ca02c",
+    "theta": "#9467bd",
+    "beta": "#d62728", "v": "#d62728",
+    "p": "#2ca02c",
+    "phi": "#9467bd",
+    "r": "#ff7f0e",
+    "x": "#1f77b4",
+    "xdot": "#ff7f0e",
+}
+
+#: Mathtext label of each state name.
+STATE_LABELS = {
+    "u/u0": r"$u/u_0$", "u": r"$u$", "w": r"$w$", "alpha": r"$\alpha$", "q": r"$q$",
+    "theta": r"$\theta$", "v": r"$v$", "beta": r"$\beta$", "p": r"$p$", "phi": r"$\phi$",
+    "r": r"$r$", "x": r"$x$", "xdot": r"$\dot{x}$",
+}
+
+#: Mathtext label of each locus parameter.
+PARAMETER_LABELS = {
+    "static_margin": "static margin",
+    "Cl_beta": r"$C_{l_\beta}$",
+    "Cn_beta": r"$C_{n_\beta}$",
+    "zeta": r"$\zeta$",
+    "wn": r"$\omega_n$",
+}
+#: The same without mathtext, for texts that change on every slider move: a changed
+#: mathtext string is parsed again (11 ms a label on a slow 2-core machine), Unicode text is not.
+PARAMETER_TEXT = {
+    "static_margin": "static margin",
+    "Cl_beta": "C\u2097\u1d66",  # C, subscript l, subscript beta
+    "Cn_beta": "C\u2099\u1d66",  # C, subscript n, subscript beta
+    "zeta": "\u03b6",
+    "wn": "\u03c9\u2099",
+}
+
+UNSTABLE_COLOR = "#b00020"
+GRID_COLOR = "#b0b0b0"
+
+
+def mode_color(name: str) -> str:
+    """The colour of a mode name (:data:`MODE_COLORS`; an unknown name gets a fixed one)."""
+    return MODE_COLORS.get(str(name), _OTHER_COLOR)
+
+
+def state_color(name: str) -> str:
+    """The colour of a state name (:data:`STATE_COLORS`)."""
+    return STATE_COLORS.get(str(name), _OTHER_COLOR)
+
+
+def state_label(name: str, unit: str | None = None) -> str:
+    """'$\\alpha$ [rad]' from 'alpha' and 'rad'; an empty unit is left out."""
+    label = STATE_LABELS.get(name, name)
+    return f"{label} [{unit}]" if unit else label
+
+
+def parameter_label(name: str, plain: bool = False) -> str:
+    """Display label of a locus parameter ('static margin', '$C_{l_\\beta}$', ...).
+
+    With ``plain``, the Unicode form without mathtext (:data:`PARAMETER_TEXT`).
+    """
+    return (PARAMETER_TEXT if plain else PARAMETER_LABELS).get(name, name)
+
+
+def status_label(unstable_modes=(), clipped: bool = False) -> str:
+    """'unstable: phugoid, t_double = 12.3 s' for the unstable modes, '' if there are none.
+
+    Parameters
+    ----------
+    unstable_modes : sequence of Mode (anything with ``.name`` and ``.t_double`` [s])
+        or of str (names only).
+    clipped : bool
+        Append '(y-range clipped)' when the plotted range was limited.
+    """
+    parts = []
+    for m in unstable_modes or ():
+        if isinstance(m, str):
+            parts.append(m)
+            continue
+        name = getattr(m, "name", "") or "mode"
+        t2 = getattr(m, "t_double", None)
+        parts.append(f"{name}, t_double = {t2:.3g} s" if t2 else name)
+    if not parts:
+        return ""
+    text = "unstable: " + "; ".join(parts)
+    return text + " (y-range clipped)" if clipped else text
+
+
+def nice_ceil(x: float) -> float:
+    """Smallest of 1, 2, 2.5, 5 x 10^k that is >= x (x > 0)."""
+    if not np.isfinite(x) or x <= 0:
+        return 1.0
+    k = math.floor(math.log10(x))
+    for m in (1.0, 2.0, 2.5, 5.0, 10.0):
+        v = m * 10.0**k
+        if v >= x * (1 - 1e-12):
+            return v
+    return 10.0 ** (k + 1)
+
+
+def nice_step(x: float) -> float:
+    """Largest of 1, 2, 5 x 10^k that is <= x (x > 0)."""
+    if not np.isfinite(x) or x <= 0:
+        return 1.0
+    k = math.floor(math.log10(x))
+    for m in (5.0, 2.0, 1.0):
+        if m * 10.0**k <= x * (1 + 1e-12):
+            return m * 10.0**k
+    return 10.0**k
+
+
+def readable_ylim(values: np.ndarray, cap: float | None) -> tuple[tuple[float, float], bool]:
+    """Y-limits on a quantised grid (so small data changes keep them), limited to +-cap.
+
+    Returns ``((lo, hi), clipped)``.
+    """
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (-1.0, 1.0), False
+    hi, lo = max(float(v.max()), 0.0), min(float(v.min()), 0.0)
+    clipped = False
+    if cap is not None and cap > 0:
+        if hi > cap or lo < -cap:
+            clipped = True
+        hi, lo = min(hi, cap), max(lo, -cap)
+    span = hi - lo
+    if span <= 1e-12:
+        span = max(abs(hi), abs(lo), 1e-3)
+        hi, lo = hi + span, lo - span
+        span = hi - lo
+    step = nice_step(span / 4.0)
+    pad = 0.04 * span
+    top = step * math.ceil((hi + pad) / step - 1e-9) if hi > 0 else (step if lo >= 0 else 0.0)
+    bottom = step * math.floor((lo - pad) / step + 1e-9) if lo < 0 else 0.0
+    if top <= 0 and bottom < 0:
+        top = step
+    if bottom >= 0 and top > 0:
+        bottom = -step
+    return (bottom, top), clipped
+
+
+def sticky_ylim(current, wanted, values, cap):
+    """The current limits if the data still fit in them and fill 40 % of them."""
+    lo, hi = map(float, current)
+    w_lo, w_hi = wanted
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0 or hi <= lo:
+        return wanted
+    v_lo, v_hi = min(float(v.min()), 0.0), max(float(v.max()), 0.0)
+    if cap is not None:
+        v_lo, v_hi = max(v_lo, -cap), min(v_hi, cap)
+    fits = lo <= v_lo and v_hi <= hi
+    if fits and (w_hi - w_lo) >= 0.4 * (hi - lo):
+        return lo, hi
+    return wanted
+
+
+def new_figure(figsize=(8.0, 4.5), dpi: float = 100.0, **kwargs) -> Figure:
+    """A Figure with an Agg canvas and constrained layout, outside pyplot (no leaks)."""
+    fig = Figure(figsize=figsize, dpi=dpi, layout=kwargs.pop("layout", "constrained"), **kwargs)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def figure_png(fig: Figure) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    return buf.getvalue()
+
+
+class Drawn:
+    """Common behaviour of the returned plot objects."""
+
+    figure: Figure
+    owns_figure: bool
+    #: Set when a change touched an artist outside ``animated`` (limits, titles, legend):
+    #: a blitting caller must do a full redraw, then reset it.
+    stale_static: bool = False
+
+    @property
+    def animated(self) -> list:
+        """The artists that ``update`` changes (candidates for blitting)."""
+        return []
+
+    def _repr_png_(self):
+        # A figure we created is shown by showing this object; a caller's figure is theirs.
+        if getattr(self, "owns_figure", False):
+            return figure_png(self.figure)
+        return None
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__}>"
+
+
+# -- blitting --------------------------------------------------------------------
+
+class BlitManager:
+    """Redraw only the changing artists over a cached background.
+
+    The artists are marked animated, so a full ``canvas.draw()`` leaves them out; after
+    every full draw (``draw_event``) the background is cached and the artists drawn on
+    top. :meth:`update` then restores the background, draws the artists and blits,
+    unless the view changed (axes limits or positions, figure size) or ``full=True``,
+    in which case it does a full draw. Saving the figure (``savefig``) draws animated
+    artists as usual and invalidates the cached background.
+
+    Parameters
+    ----------
+    canvas : FigureCanvas with ``copy_from_bbox`` (Agg, ipympl)
+    artists : iterable of Artist
+    full_draw : {'draw', 'draw_idle'}
+        How a full redraw is done: ``canvas.draw()`` now, or ``canvas.draw_idle()``
+        (ipympl: the front end asks for the frame; the background is cached when that
+        draw happens, and until then every update is a ``draw_idle``).
+    """
+
+    def __init__(self, canvas, artists=(), full_draw: str = "draw"):
+        if full_draw not in ("draw", "draw_idle"):
+            raise ValueError(f"full_draw: expected 'draw' or 'draw_idle', got {full_draw!r}")
+        self.full_draw = full_draw
+        self.canvas = canvas
+        self.figure = canvas.figure
+        self._artists: list = []
+        self._background = None
+        self._view = None
+        self.full_draws = 0
+        self.blits = 0
+        for a in artists:
+            self.add(a)
+        self._cid = canvas.mpl_connect("draw_event", self._on_draw)
+
+    @property
+    def artists(self) -> list:
+        return list(self._artists)
+
+    def add(self, artist) -> None:
+        """Animate one more artist (it must belong to this figure)."""
+        if artist.figure is not self.figure:
+            raise ValueError("BlitManager.add: the artist is not in this figure")
+        artist.set_animated(True)
+        self._artists.append(artist)
+
+    def disconnect(self) -> None:
+        """Stop listening to draw events and draw the artists normally again."""
+        self.canvas.mpl_disconnect(self._cid)
+        for a in self._artists:
+            a.set_animated(False)
+        self._background = None
+
+    def invalidate(self) -> None:
+        """Forget the cached background: the next :meth:`update` is a full draw."""
+        self._background = None
+
+    def _view_state(self) -> np.ndarray:
+        """Figure size, dpi, and every axes' limits, position and visibility."""
+        fig = self.figure
+        state = [*fig.bbox.bounds, fig.dpi, len(fig.axes)]
+        for ax in fig.axes:
+            state += [*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
+                      float(ax.get_visible())]
+        return np.array(state, dtype=float)
+
+    def _view_changed(self) -> bool:
+        now = self._view_state()
+        old = self._view
+        # constrained layout moves axes by ~1e-16 between draws: compare with a tolerance
+        return old is None or old.shape != now.shape or not np.allclose(
+            now, old, rtol=1e-9, atol=1e-9)
+
+    def _on_draw(self, event):
+        canvas = event.canvas if event is not None else self.canvas
+        if canvas is not self.canvas or canvas.is_saving():
+            self._background = None
+            return
+        self._background = canvas.copy_from_bbox(self.figure.bbox)
+        self._draw_animated()
+        self._view = self._view_state()
+        # drawn: what the canvas shows matches the artists. (Drawing the animated artists
+        # marks some children stale; left so, pyplot's post-execute draw_all, which ipykernel
+        # also runs after every comm message, would request another draw: a draw loop.)
+        self.figure.stale = False
+
+    def _draw_animated(self):
+        for a in self._artists:
+            if a.get_visible():
+                self.figure.draw_artist(a)
+
+    def update(self, full: bool = False) -> str:
+        """Show the current state of the artists; returns 'blit' or 'full'."""
+        if full or self._background is None or self._view_changed():
+            if self.full_draw == "draw_idle":
+                self._background = None
+                self.canvas.draw_idle()
+            else:
+                self.canvas.draw()
+            self.full_draws += 1
+            return "full"
+        self.canvas.restore_region(self._background)
+        self._draw_animated()
+        self.canvas.blit(self.figure.bbox)
+        self.figure.stale = False  # shown (see _on_draw)
+        self.blits += 1
+        return "blit"
+
+
+
+
+# -- roots in the s-plane ------------------------------------------------------------------
+
+def as_complex(values) -> np.ndarray:
+    return np.atleast_1d(np.asarray(values, dtype=complex)).ravel()
+
+
+def as_xy(values) -> np.ndarray:
+    z = as_complex(values)
+    return np.column_stack([z.real, z.imag]) if z.size else np.empty((0, 2))
