@@ -123,3 +123,20 @@ def test_explorer_fits_a_laptop_column(axis):
         assert fig_px == pytest.approx(FIGURE_PX) and len(rows) == 2
     finally:
         ex.close()
+
+
+@pytest.mark.parametrize("axis, mode", [("longitudinal", "phugoid"), ("lateral", "dutch roll")])
+def test_explorer_draws_the_stated_exaggeration_exactly(axis, mode):
+    # fixed subplot margins (no layout engine): the drawn aspect of the path view is the
+    # exaggeration the status line and axis label state, to rounding, on matplotlib 3.10
+    # and 3.11 (a constrained-layout figure is only within apply_aspect's 0.5 % dead band)
+    ex = mode_shape_explorer(axis=axis, mode=mode, backend="image")
+    try:
+        ex.figure.canvas.draw()
+        E = ex.state.exaggeration
+        ax = next(a for a in ex.figure.axes if a.get_aspect() != "auto")
+        (x0, y0), (x1, y1) = ax.transData.transform([(0.0, 0.0), (1000.0, 1000.0)])
+        assert abs((y1 - y0) / (x1 - x0)) == pytest.approx(E, rel=1e-9)
+        assert f"\u00d7{E:g}" in ex.state.status_html
+    finally:
+        ex.close()

@@ -10,11 +10,16 @@ import math
 import numpy as np
 import pytest
 from matplotlib.animation import FuncAnimation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 import flightdyn as fd
 from flightdyn import plot_flightpath as pf
 from flightdyn.errors import InputError
+
+# matplotlib's Axes.apply_aspect leaves a data ratio within 0.5 % of the aspect alone
+# (``if abs(y_expander) < 0.005: return`` in matplotlib/axes/_base.py, 3.10 and 3.11)
+_ASPECT_DEAD_BAND = 0.005
 
 
 @pytest.fixture(scope="module")
@@ -67,21 +72,46 @@ def test_side_view_exaggeration_is_the_drawn_aspect_and_is_stated(paths):
     assert f"\u00d7{E:g}" in plot.ax.get_ylabel()
     plot.figure.canvas.draw()
     ax = plot.ax
-    # display pixels per ft of height over pixels per ft of distance
+    assert ax.get_aspect() == E
+    # Display pixels per ft of height over pixels per ft of distance. This figure has
+    # constrained layout: Axes.apply_aspect sets the limits for the box it has, the
+    # layout then moves the box (new tick labels), and the next apply_aspect leaves a
+    # mismatch below its dead band, abs(y_expander) < 0.005, alone (the same code in
+    # matplotlib 3.10 and 3.11: 3.10's layout gives 10.006 here, 3.11's 10.000). So the
+    # drawn aspect is E within 0.5 %; with a box that does not move it is exact (below,
+    # and the explorer's fixed margins, tests/test_flightpath_explorer.py).
     (x0, y0), (x1, y1) = ax.transData.transform([(0.0, 0.0), (1000.0, 1000.0)])
-    # (exact on matplotlib 3.11; 3.10's 'datalim' aspect is 0.06 % off here)
-    assert (y1 - y0) / (x1 - x0) == pytest.approx(E, rel=2e-3)
+    assert (y1 - y0) / (x1 - x0) == pytest.approx(E, rel=_ASPECT_DEAD_BAND)
     # on screen, a symbol is drawn at arctan(E tan theta)
     k = plot.sample_indices[2]
     disp = ax.transData.transform(plot.symbol_patches[2].get_xy()[:len(pf.SIDE_VIEW)])
     M, _, _ = _affine(pf.SIDE_VIEW, disp)
     assert math.atan2(M[0, 1], M[0, 0]) == pytest.approx(math.atan(E * math.tan(fp.theta[k])),
-                                                         rel=2e-3)
+                                                         rel=_ASPECT_DEAD_BAND)
     # the whole path is inside the view
     lo, hi = ax.get_ylim()
     assert lo < fp.h.min() and fp.h.max() < hi
     plot2 = pf.plot_vertical_path(fp, exaggeration=7.0)
     assert plot2.ax.get_aspect() == 7.0 and "\u00d77" in plot2.ax.get_ylabel()
+
+
+def test_side_view_aspect_is_exact_when_the_box_stays(paths):
+    # no layout engine: apply_aspect's limits are set for the final box, so the drawn
+    # aspect is the stated exaggeration to rounding on every matplotlib version
+    fp = paths["phugoid"]
+    fig = Figure(figsize=(9.2, 3.0), layout="none")
+    FigureCanvasAgg(fig)  # a real draw (a bare Figure's canvas does not draw)
+    ax = fig.add_axes((0.1, 0.15, 0.85, 0.8))
+    plot = pf.plot_vertical_path(fp, ax=ax, marker=True)
+    E = plot.exaggeration
+    fig.canvas.draw()
+    (x0, y0), (x1, y1) = ax.transData.transform([(0.0, 0.0), (1000.0, 1000.0)])
+    assert (y1 - y0) / (x1 - x0) == pytest.approx(E, rel=1e-9)
+    k = plot.sample_indices[2]
+    disp = ax.transData.transform(plot.symbol_patches[2].get_xy()[:len(pf.SIDE_VIEW)])
+    M, _, _ = _affine(pf.SIDE_VIEW, disp)
+    assert math.atan2(M[0, 1], M[0, 0]) == pytest.approx(math.atan(E * math.tan(fp.theta[k])),
+                                                         rel=1e-9)
 
 
 def test_nice_exaggeration():
