@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from . import lateral, load_aircraft, longitudinal, modes
+from .aircraft import DATA_DIR_ENV
 from .errors import FlightdynError
 from .report import format_mode_table, modes_json
 
@@ -15,7 +17,10 @@ def main(argv=None) -> int:
                                      description="Linear flight dynamics of the notes.")
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("modes", help="print the mode table of one flight condition")
-    p.add_argument("aircraft", help="a name in data/ (e.g. b747) or a .toml path")
+    p.add_argument("aircraft", help=(
+        "an aircraft name, looked up in the folders of the environment variable "
+        f"{DATA_DIR_ENV} (separated by {os.pathsep!r}), then in the package's own data "
+        "(flightdyn/data, e.g. b747); or the path of a .toml file"))
     p.add_argument("--condition", required=True, help="flight condition label, e.g. 2")
     p.add_argument("--axis", choices=("longitudinal", "lateral"), default="longitudinal")
     p.add_argument("--approximate", action="store_true",
