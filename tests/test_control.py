@@ -256,8 +256,9 @@ def test_to_control_round_trip(lat):
     control = _control()
     if control is None:
         print("python-control is not installed: to_control() round trip not run "
-              "(pip install control to run it)")
-        pytest.skip("python-control is not installed (optional extra)")
+              "(install the optional extra: pip install -e '.[control]')")
+        pytest.skip("python-control is not installed: the optional extra 'control' "
+                    "(pip install -e '.[control]') runs this test")
     c = lat.scaled().to_control()
     assert list(c.state_labels) == ["beta", "p", "phi", "r"]
     assert list(c.input_labels) == ["delta_r", "delta_a"]
