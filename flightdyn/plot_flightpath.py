@@ -33,18 +33,16 @@ change) and ``stale_static`` (set when limits or labels changed), as the explore
 
 from __future__ import annotations
 
-import io
 import math
 
 import numpy as np
 from matplotlib.animation import FuncAnimation
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 from matplotlib.transforms import Affine2D, ScaledTranslation
 
 from .errors import InputError
 from .flightpath import FlightPath, flight_path, mode_span
+from .plot_base import Drawn, new_figure, nice_step
 from .statespace import StateSpace
 
 __all__ = [
@@ -79,51 +77,11 @@ _TRACE_LABELS = {"u/u0": r"$u/u_0$ [-]", "alpha": r"$\alpha$ [rad]", "theta": r"
                  "psi": r"$\psi$ [rad]", "chi": r"$\chi$ [rad]"}
 
 
-def _new_figure(figsize) -> Figure:
-    fig = Figure(figsize=figsize, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _png(fig: Figure) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    return buf.getvalue()
-
-
-class _Plot:
-    """Shared behaviour: ``animated``, ``stale_static``, PNG repr of an owned figure."""
-
-    figure: Figure
-    owns_figure: bool = False
-    #: Set when an update touched limits, labels or other non-animated artists.
-    stale_static: bool = False
-
-    @property
-    def animated(self) -> list:
-        return []
-
-    def _repr_png_(self):
-        return _png(self.figure) if self.owns_figure else None
-
-    def __repr__(self) -> str:
-        return f"<{type(self).__name__}>"
-
-
 def _check_path(fp, name: str = "fp") -> FlightPath:
     if not isinstance(fp, FlightPath):
         raise InputError(f"{name}: expected a FlightPath from fd.flight_path, "
                          f"got {type(fp).__name__}")
     return fp
-
-
-def _nice_floor(x: float) -> float:
-    """Largest of 1, 2, 5 x 10^k that is <= x (x > 0)."""
-    k = math.floor(math.log10(x))
-    for m in (5.0, 2.0, 1.0):
-        if m * 10.0**k <= x * (1 + 1e-12):
-            return m * 10.0**k
-    return 10.0**k
 
 
 def nice_exaggeration(length, offset, fill: float = 0.2) -> float:
@@ -139,7 +97,7 @@ def nice_exaggeration(length, offset, fill: float = 0.2) -> float:
     if not (np.isfinite(span) and np.isfinite(off)) or off <= 0 or span <= 0:
         return 1.0
     need = fill * span / off
-    return 1.0 if need <= 1.0 else _nice_floor(need)
+    return 1.0 if need <= 1.0 else nice_step(need)
 
 
 def _exaggeration(value, length, offset) -> float:
@@ -181,7 +139,7 @@ def _check_symbols(symbols) -> int:
     return int(symbols)
 
 
-class _PathPlot(_Plot):
+class _PathPlot(Drawn):
     """A path in a plane (along-track distance against an offset) with symbols."""
 
     outline: np.ndarray
@@ -331,9 +289,19 @@ class GroundTrackPlot(_PathPlot):
 
 def _axes(ax, figsize):
     if ax is None:
-        fig = _new_figure(figsize)
+        fig = new_figure(figsize)
         return fig.add_subplot(), True
     return ax, False
+
+
+def _plot_path(cls, fp, ax, exaggeration, symbols, size, marker, wrong_axis: str):
+    """What plot_vertical_path and plot_ground_track share: a ``cls`` of ``fp``
+    (whose axis must be ``cls.axis``, else InputError 'fp: <wrong_axis>')."""
+    fp = _check_path(fp)
+    if fp.axis != cls.axis:
+        raise InputError(f"fp: {wrong_axis}")
+    ax, owns = _axes(ax, (8.0, 3.2))
+    return cls(ax, fp, exaggeration, symbols, size, marker, owns)
 
 
 def plot_vertical_path(fp, *, ax=None, exaggeration=None, symbols: int = 9,
@@ -362,12 +330,9 @@ def plot_vertical_path(fp, *, ax=None, exaggeration=None, symbols: int = 9,
     -------
     VerticalPathPlot
     """
-    fp = _check_path(fp)
-    if fp.axis != "longitudinal":
-        raise InputError("fp: a lateral path has no height change to first order; "
-                         "use plot_ground_track / plot_rear_view")
-    ax, owns = _axes(ax, (8.0, 3.2))
-    return VerticalPathPlot(ax, fp, exaggeration, symbols, size, marker, owns)
+    return _plot_path(VerticalPathPlot, fp, ax, exaggeration, symbols, size, marker,
+                      "a lateral path has no height change to first order; "
+                      "use plot_ground_track / plot_rear_view")
 
 
 def plot_ground_track(fp, *, ax=None, exaggeration=None, symbols: int = 9,
@@ -383,15 +348,12 @@ def plot_ground_track(fp, *, ax=None, exaggeration=None, symbols: int = 9,
     -------
     GroundTrackPlot
     """
-    fp = _check_path(fp)
-    if fp.axis != "lateral":
-        raise InputError("fp: a longitudinal path has no cross-track motion to first order; "
-                         "use plot_vertical_path")
-    ax, owns = _axes(ax, (8.0, 3.2))
-    return GroundTrackPlot(ax, fp, exaggeration, symbols, size, marker, owns)
+    return _plot_path(GroundTrackPlot, fp, ax, exaggeration, symbols, size, marker,
+                      "a longitudinal path has no cross-track motion to first order; "
+                      "use plot_vertical_path")
 
 
-class RearViewPlot(_Plot):
+class RearViewPlot(Drawn):
     """The aircraft seen from behind at intervals along a time axis, banked by phi.
 
     Each symbol is drawn in display space (so it is undistorted whatever the axes'
@@ -516,7 +478,7 @@ def _traces(fp: FlightPath) -> dict[str, np.ndarray]:
     return {"beta": fp.beta, "phi": fp.phi, "psi": fp.psi, "chi": fp.chi}
 
 
-class ModeMotionPlot(_Plot):
+class ModeMotionPlot(Drawn):
     """Path view(s) with a moving aircraft symbol, and time histories with a cursor.
 
     Longitudinal: side view over the time histories of u/u0, alpha, theta, gamma.
@@ -642,7 +604,7 @@ def plot_mode_motion(fp, *, fig=None, exaggeration=None, symbols: int = 7,
     fp = _check_path(fp)
     owns = fig is None
     if owns:
-        fig = _new_figure(figsize or ((9.0, 6.4) if fp.axis == "lateral" else (9.0, 5.0)))
+        fig = new_figure(figsize or ((9.0, 6.4) if fp.axis == "lateral" else (9.0, 5.0)))
     return ModeMotionPlot(fig, fp, exaggeration, symbols, owns, margins)
 
 

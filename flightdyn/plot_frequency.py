@@ -13,7 +13,6 @@ Importing this module changes no global state (no rcParams, no style, no pyplot)
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -21,30 +20,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .errors import InputError
+from .plot_base import Drawn, new_figure
+from .plot_splane import SPlaneGrid
 
 __all__ = ["BodePlot", "PoleZeroPlot", "plot_bode", "plot_pole_zero"]
 
 _COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
 _MARK_COLOR = "#808080"
-
-
-class _Plot:
-    """What the returned objects share: ``figure``, ``owns_figure``, ``stale_static``."""
-
-    figure: Figure
-    owns_figure: bool = False
-    stale_static: bool = False
-
-    def _repr_png_(self):
-        # a figure we created is shown by showing this object; a caller's figure is theirs
-        if not self.owns_figure:
-            return None
-        buf = io.BytesIO()
-        self.figure.savefig(buf, format="png")
-        return buf.getvalue()
-
-    def __repr__(self) -> str:
-        return f"<{type(self).__name__}>"
 
 
 def _responses(responses) -> list:
@@ -64,7 +46,7 @@ def _padded(lo: float, hi: float, step: float) -> tuple[float, float]:
 
 
 @dataclass(eq=False, repr=False)
-class BodePlot(_Plot):
+class BodePlot(Drawn):
     """Magnitude [dB] and phase [deg] against frequency [rad/s], log frequency axis.
 
     Attributes
@@ -150,11 +132,7 @@ def plot_bode(responses, *, axes=None, labels: Sequence[str] | None = None,
         raise InputError(f"styles: expected {len(items)} dicts, one per response")
     owns = axes is None
     if axes is None:
-        fig = Figure(figsize=(7.0, 5.0), layout="constrained")
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-        FigureCanvasAgg(fig)
-        mag_ax, phase_ax = fig.subplots(2, 1, sharex=True)
+        mag_ax, phase_ax = new_figure((7.0, 5.0)).subplots(2, 1, sharex=True)
     else:
         try:
             mag_ax, phase_ax = axes
@@ -192,7 +170,7 @@ def plot_bode(responses, *, axes=None, labels: Sequence[str] | None = None,
 # -- pole-zero map ----------------------------------------------------------------------------
 
 @dataclass(eq=False, repr=False)
-class PoleZeroPlot(_Plot):
+class PoleZeroPlot(Drawn):
     """Poles (x) and zeros (o) of a transfer function in the s-plane.
 
     Attributes
@@ -253,16 +231,10 @@ def plot_pole_zero(tf, *, ax=None, grid: bool = True, xlim=None, ylim=None,
     PoleZeroPlot
         ``.update(tf)`` moves the same markers.
     """
-    from .plotting import SPlaneGrid
-
     p, z = _pz(tf)
     owns = ax is None
     if ax is None:
-        fig = Figure(figsize=(4.5, 4.0), layout="constrained")
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-        FigureCanvasAgg(fig)
-        ax = fig.add_subplot()
+        ax = new_figure((4.5, 4.0)).add_subplot()
     poles = ax.scatter(p[:, 0], p[:, 1], marker="x", s=60, c="#d62728", linewidths=1.6,
                        zorder=4, label="poles")
     zeros = ax.scatter(z[:, 0], z[:, 1], marker="o", s=50, facecolors="none",

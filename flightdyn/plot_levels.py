@@ -18,12 +18,10 @@ Importing this module changes no global state (no rcParams, no style, no pyplot)
 
 from __future__ import annotations
 
-import io
 import math
 
 import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Polygon
 
@@ -37,6 +35,7 @@ from .flying_qualities import (
     load_criteria,
     n_alpha,
 )
+from .plot_base import Drawn, new_figure
 
 __all__ = [
     "LEVEL_COLORS",
@@ -56,34 +55,10 @@ _RADIUS = 50.0  # [1/s] outer edge of the drawn regions (clipped by the axes)
 _N_ARC = 121
 
 
-class _Plot:
-    figure: Figure
-    owns_figure: bool = False
-    stale_static: bool = False
-
-    @property
-    def animated(self) -> list:
-        return []
-
-    def _repr_png_(self):
-        if not self.owns_figure:
-            return None
-        buf = io.BytesIO()
-        self.figure.savefig(buf, format="png")
-        return buf.getvalue()
-
-    def __repr__(self) -> str:
-        return f"<{type(self).__name__}>"
-
-
 def _axes(ax, figsize):
     if ax is not None:
         return ax, False
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    fig = Figure(figsize=figsize, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig.add_subplot(), True
+    return new_figure(figsize).add_subplot(), True
 
 
 def _spec(criteria):
@@ -208,7 +183,7 @@ def cap_region_vertices(category: str, level: int, aircraft_class: str = "III",
 
 # -- level regions on the s-plane -------------------------------------------------------
 
-class LevelRegions(_Plot):
+class LevelRegions(Drawn):
     """Level 1 / 2 regions of one mode on an s-plane axes (an overlay).
 
     Attributes
@@ -331,7 +306,7 @@ def plot_level_regions(ax=None, mode: str = "dutch roll", category: str = "B",
 
 # -- CAP thumbprint ----------------------------------------------------------------------
 
-class CapPlot(_Plot):
+class CapPlot(Drawn):
     """omega_sp vs n/alpha with the CAP level regions and the current point."""
 
     def __init__(self, ax, owns, point, regions, label):
@@ -402,7 +377,7 @@ def plot_cap(fc=None, ax=None, category: str | None = None, aircraft_class: str 
 
 # -- the lateral design map ----------------------------------------------------------------
 
-class DesignMapPlot(_Plot):
+class DesignMapPlot(Drawn):
     """Worst level over a plane of two coefficients, the nominal point and the loci."""
 
     def __init__(self, ax, owns, image, nominal, lines, marks):
