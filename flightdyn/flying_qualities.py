@@ -86,6 +86,7 @@ __all__ = [
     "level_boundaries",
     "level_name",
     "rate_mode",
+    "check_mode_category",
     "format_criteria_table",
     "format_level_table",
     "format_level_summary",
@@ -558,6 +559,16 @@ def _rate(spec: Specification, aircraft_class: str, category: str, mode: str, q:
     return out
 
 
+def check_mode_category(mode: str, category: str) -> None:
+    """InputError naming the argument unless ``mode`` is one of :data:`MODES` and
+    ``category`` one of :data:`CATEGORIES` (the checks of :func:`rate_mode`, shared with
+    the flying-qualities figures)."""
+    if mode not in MODES:
+        raise InputError(f"mode: expected one of {', '.join(MODES)}, got {mode!r}")
+    if category not in CATEGORIES:
+        raise InputError(f"category: expected 'A', 'B' or 'C', got {category!r}")
+
+
 def rate_mode(mode: str, category: str, aircraft_class: str = "III",
               criteria: Specification | None = None, **quantities: float) -> dict[str, int]:
     """The level of each given quantity of one mode against the criteria file.
@@ -582,10 +593,7 @@ def rate_mode(mode: str, category: str, aircraft_class: str = "III",
         {quantity: level (1-4)}, and ``'mode'``: the worst of them.
     """
     spec = _default_criteria() if criteria is None else criteria
-    if mode not in MODES:
-        raise InputError(f"mode: expected one of {', '.join(MODES)}, got {mode!r}")
-    if category not in CATEGORIES:
-        raise InputError(f"category: expected 'A', 'B' or 'C', got {category!r}")
+    check_mode_category(mode, category)
     unknown = set(quantities) - set(_QUANTITIES[mode]) - {"phi_beta"}
     if unknown:
         raise InputError(f"quantities: {sorted(unknown)} are not rated for the {mode}; "

@@ -28,10 +28,9 @@ from matplotlib.patches import Patch, Polygon
 from .errors import InputError
 from .flying_qualities import (
     BEYOND_LEVEL_3,
-    CATEGORIES,
-    MODES,
     LevelMap,
     Specification,
+    check_mode_category,
     load_criteria,
     n_alpha,
 )
@@ -63,13 +62,6 @@ def _axes(ax, figsize):
 
 def _spec(criteria):
     return load_criteria() if criteria is None else criteria
-
-
-def _check(mode, category):
-    if mode not in MODES:
-        raise InputError(f"mode: expected one of {', '.join(MODES)}, got {mode!r}")
-    if category not in CATEGORIES:
-        raise InputError(f"category: expected 'A', 'B' or 'C', got {category!r}")
 
 
 # -- geometry of the limits ----------------------------------------------------------
@@ -129,7 +121,7 @@ def level_region_vertices(mode: str, category: str, level: int, aircraft_class: 
     lambda (roll: Re <= -1/tau_R max; spiral: Re <= ln 2 / T_2 min). Empty list if the
     level's limits leave no complex root.
     """
-    _check(mode, category)
+    check_mode_category(mode, category)
     if level not in (1, 2, 3):
         raise InputError(f"level: expected 1, 2 or 3, got {level!r}")
     lim = _limits(_spec(criteria), mode, category, aircraft_class, fc)[level - 1]
@@ -166,7 +158,7 @@ def cap_region_vertices(category: str, level: int, aircraft_class: str = "III",
                         n_alpha_range=(1.0, 100.0)) -> np.ndarray:
     """Polygon (x = n/alpha [g/rad], y = omega_sp [rad/s]) of the CAP thumbprint region
     of ``level``: CAP_min <= omega^2 / (n/alpha) <= CAP_max and omega >= the omega_sp floor."""
-    _check("short period", category)
+    check_mode_category("short period", category)
     lim = {"CAP": (0.0, math.inf), "wn": (0.0, math.inf)}
     for c, li in _spec(criteria).applicable("short period", aircraft_class, category):
         if c.quantity in lim:
@@ -233,7 +225,7 @@ class LevelRegions(Drawn):
     def update(self, fc=None, category: str | None = None) -> None:
         """Recompute the regions (a new condition's n/alpha or |phi/beta|, or category)."""
         if category is not None:
-            _check(self.mode, category)
+            check_mode_category(self.mode, category)
             self.category = category
         for level, ps in self.patches.items():
             polys = level_region_vertices(self.mode, self.category, level, self.aircraft_class,
@@ -289,7 +281,7 @@ def plot_level_regions(ax=None, mode: str = "dutch roll", category: str = "B",
     LevelRegions
         ``.artists`` (patches), ``.set_visible(bool)``, ``.update(fc=, category=)``.
     """
-    _check(mode, category)
+    check_mode_category(mode, category)
     ax, owns = _axes(ax, (6.0, 4.5))
     regions = LevelRegions(ax, owns, mode, category, aircraft_class, fc, criteria, levels, alpha)
     if owns:
@@ -350,7 +342,7 @@ def plot_cap(fc=None, ax=None, category: str | None = None, aircraft_class: str 
     category : {'A', 'B', 'C'}, optional
     """
     cat = category if category is not None else (fc.category if fc is not None else "")
-    _check("short period", cat)
+    check_mode_category("short period", cat)
     ax, owns = _axes(ax, (5.5, 4.5))
     regions = {}
     for level in (2, 1):
