@@ -24,6 +24,20 @@ def fc2(b747):
 
 
 @pytest.fixture(scope="session")
+def lon(fc2):
+    """Longitudinal plant of condition 2, states (u, w, q, theta) (Eqs. 5.37-5.47).
+
+    A StateSpace is frozen with read-only arrays, so one per session is safe to share."""
+    return fd.longitudinal(fc2)
+
+
+@pytest.fixture(scope="session")
+def lat(fc2):
+    """Lateral/directional plant of condition 2, states (v, p, phi, r) (Eqs. 5.78-5.86)."""
+    return fd.lateral(fc2)
+
+
+@pytest.fixture(scope="session")
 def locus_steps():
     """The steps a locus plot's branches draw: (starts (K, 2), RGBA colours (K, 4)).
 

@@ -17,16 +17,6 @@ import flightdyn as fd
 from flightdyn.errors import InputError
 
 
-@pytest.fixture(scope="module")
-def lon(fc2):
-    return fd.longitudinal(fc2)
-
-
-@pytest.fixture(scope="module")
-def lat(fc2):
-    return fd.lateral(fc2)
-
-
 def _poly_det(M):
     """Determinant of a square matrix of np.poly1d entries by Laplace expansion."""
     n = len(M)

@@ -9,16 +9,6 @@ from flightdyn.errors import InputError
 from flightdyn.phasors import Phasor, lag_deg, phasor
 
 
-@pytest.fixture(scope="module")
-def lon(fc2):
-    return fd.longitudinal(fc2)
-
-
-@pytest.fixture(scope="module")
-def lat(fc2):
-    return fd.lateral(fc2)
-
-
 def mag(ph, state):
     return ph.magnitude[ph.index(state)]
 

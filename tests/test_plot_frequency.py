@@ -11,11 +11,6 @@ from flightdyn.errors import InputError
 from flightdyn.plotting import new_figure, plot_bode, plot_pole_zero
 
 
-@pytest.fixture(scope="module")
-def lon(fc2):
-    return fd.longitudinal(fc2)
-
-
 def _direct(plant, j, k, w):
     return np.array([np.linalg.solve(1j * wi * np.eye(plant.n) - plant.A, plant.B[:, j])[k]
                      for wi in w])  # c (j w I - A)^-1 b

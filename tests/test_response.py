@@ -30,16 +30,6 @@ from flightdyn.response import (
 )
 
 
-@pytest.fixture(scope="module")
-def lon(fc2):
-    return fd.longitudinal(fc2)
-
-
-@pytest.fixture(scope="module")
-def lat(fc2):
-    return fd.lateral(fc2)
-
-
 def expm_reference(A, x0, t):
     """x(t) = e^{A (t - t0)} x0, one scipy expm per time (Eq. 5.31)."""
     return np.array([scipy.linalg.expm(A * (tk - t[0])) @ x0 for tk in t])
