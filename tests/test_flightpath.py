@@ -226,17 +226,26 @@ def _ivp_lat(lat, x0, t, da_until=0.0, da=0.0):
     return k, sol.y.T
 
 
-def test_free_longitudinal_path_matches_solve_ivp_on_both_plants(fc2):
-    lon = fd.longitudinal(fc2)
+#: Column of each FlightPath field in the solve_ivp references: _ivp_lon gives
+#: (u, w, q, theta, x, h), _ivp_lat (v, p, phi, r, psi, y).
+_REF_COLUMNS = {"u": 0, "theta": 3, "x": 4, "h": 5, "phi": 2, "psi": 4, "y": 5}
+
+
+def _assert_matches(fp, ref, names, k=slice(None)):
+    """fp's ``names`` (at samples k) equal the reference columns to 1e-7 of their range."""
+    for name in names:
+        col = ref[:, _REF_COLUMNS[name]]
+        np.testing.assert_allclose(getattr(fp, name)[k], col, atol=1e-7 * np.ptp(col),
+                                   err_msg=name)
+
+
+def test_free_longitudinal_path_matches_solve_ivp_on_both_plants(fc2, lon):
     x0 = np.array([5.0, -3.0, 0.01, 0.02])  # ft/s, ft/s, rad/s, rad
     t = np.linspace(0.0, 100.0, 501)
     ref = _ivp_lon(lon, x0, t)
     for plant, x in ((lon, x0), (lon.scaled(), lon.scaled().scale * x0)):
         fp = fd.flight_path(plant, x, t)
-        np.testing.assert_allclose(fp.u, ref[:, 0], atol=1e-7 * np.ptp(ref[:, 0]))
-        np.testing.assert_allclose(fp.x, ref[:, 4], atol=1e-7 * np.ptp(ref[:, 4]))
-        np.testing.assert_allclose(fp.h, ref[:, 5], atol=1e-7 * np.ptp(ref[:, 5]))
-        np.testing.assert_allclose(fp.theta, ref[:, 3], atol=1e-7 * np.ptp(ref[:, 3]))
+        _assert_matches(fp, ref, ("u", "x", "h", "theta"))
         np.testing.assert_allclose(fp.alpha, ref[:, 1] / fc2.u0, atol=1e-9)
 
 
@@ -247,31 +256,24 @@ def test_free_lateral_path_matches_solve_ivp_on_both_plants(fc10):
     _, ref = _ivp_lat(lat, x0, t)
     for plant, x in ((lat, x0), (lat.scaled(), lat.scaled().scale * x0)):
         fp = fd.flight_path(plant, x, t)
-        np.testing.assert_allclose(fp.psi, ref[:, 4], atol=1e-7 * np.ptp(ref[:, 4]))
-        np.testing.assert_allclose(fp.y, ref[:, 5], atol=1e-7 * np.ptp(ref[:, 5]))
-        np.testing.assert_allclose(fp.phi, ref[:, 2], atol=1e-7 * np.ptp(ref[:, 2]))
+        _assert_matches(fp, ref, ("psi", "y", "phi"))
         np.testing.assert_allclose(fp.beta, ref[:, 0] / fc10.u0, atol=1e-9)
 
 
-def test_elevator_step_path_matches_solve_ivp(fc2):
-    lon = fd.longitudinal(fc2)
+def test_elevator_step_path_matches_solve_ivp(lon):
     t = np.linspace(0.0, 120.0, 601)
     fp = fd.flight_path(lon, None, t, inputs={"delta_e": fd.step_input(t, -0.01)})
     ref = _ivp_lon(lon, np.zeros(4), t, de=-0.01)
-    np.testing.assert_allclose(fp.h, ref[:, 5], atol=1e-7 * np.ptp(ref[:, 5]))
-    np.testing.assert_allclose(fp.x, ref[:, 4], atol=1e-7 * np.ptp(ref[:, 4]))
+    _assert_matches(fp, ref, ("h", "x"))
     assert fp.response.u is not None and fp.response.u[0, 0] == -0.01
     assert fp.h[40] > 0  # trailing edge up: the nose comes up and it climbs at first
 
 
-def test_aileron_pulse_path_matches_solve_ivp(fc2):
-    lat = fd.lateral(fc2)
+def test_aileron_pulse_path_matches_solve_ivp(lat):
     t = np.linspace(0.0, 60.0, 601)  # dt = 0.1 s, the pulse ends on a grid time
     fp = fd.flight_path(lat, None, t, inputs={"delta_a": fd.pulse_input(t, 2.0, 0.02)})
     k, ref = _ivp_lat(lat, np.zeros(4), t, da_until=2.0, da=0.02)
-    np.testing.assert_allclose(fp.psi[k], ref[:, 4], atol=1e-7 * np.ptp(ref[:, 4]))
-    np.testing.assert_allclose(fp.y[k], ref[:, 5], atol=1e-7 * np.ptp(ref[:, 5]))
-    np.testing.assert_allclose(fp.phi[k], ref[:, 2], atol=1e-7 * np.ptp(ref[:, 2]))
+    _assert_matches(fp, ref, ("psi", "y", "phi"), k)
 
 
 def test_kinematics_are_integrals_of_the_states(fc2):
