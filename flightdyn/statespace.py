@@ -38,6 +38,22 @@ _LAT_SCALED = ("beta", "p", "phi", "r")
 _LAT_SCALED_UNITS = ("rad", "rad/s", "rad", "rad/s")
 
 
+def _square_matrix(value, name: str, expected: str) -> np.ndarray:
+    """``value`` as a non-empty, square, finite float matrix, or InputError naming ``name``
+    (``expected``: what the argument may be, for the message)."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise InputError(f"{name}: expected {expected}, got {type(value).__name__}")
+    try:
+        A = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected {expected}, got {type(value).__name__}") from None
+    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
+        raise InputError(f"{name}: expected a non-empty square matrix, got shape {A.shape}")
+    if not np.all(np.isfinite(A)):
+        raise InputError(f"{name}: contains a non-finite entry")
+    return A
+
+
 @dataclass(frozen=True, eq=False)
 class StateSpace:
     """A linear plant x' = A x + B eta (Eq. 5.30).
@@ -79,15 +95,7 @@ class StateSpace:
     scale: np.ndarray | None = None
 
     def __post_init__(self):
-        try:
-            A = readonly(self.A, dtype=float)
-        except (TypeError, ValueError):
-            raise InputError(f"A: expected a square matrix of numbers, got "
-                             f"{type(self.A).__name__}") from None
-        if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
-            raise InputError(f"A: expected a non-empty square matrix, got shape {A.shape}")
-        if not np.all(np.isfinite(A)):
-            raise InputError("A: contains a non-finite entry")
+        A = readonly(_square_matrix(self.A, "A", "a square matrix of numbers"))
         n = A.shape[0]
         try:
             B = readonly(np.zeros((n, 0)) if self.B is None else self.B, dtype=float)
@@ -249,18 +257,7 @@ def as_state_space(system, name: str = "system") -> StateSpace:
     """
     if isinstance(system, StateSpace):
         return system
-    if isinstance(system, (str, bytes)) or system is None:
-        raise InputError(f"{name}: expected a StateSpace or a square matrix A, got "
-                         f"{type(system).__name__}")
-    try:
-        A = np.asarray(system, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: expected a StateSpace or a square matrix A, got "
-                         f"{type(system).__name__}") from None
-    if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] == 0:
-        raise InputError(f"{name}: expected a non-empty square matrix A, got shape {A.shape}")
-    if not np.all(np.isfinite(A)):
-        raise InputError(f"{name}: the matrix A contains a non-finite entry")
+    A = _square_matrix(system, name, "a StateSpace or a square matrix A")
     n = A.shape[0]
     return StateSpace(A, None, tuple(f"x{i + 1}" for i in range(n)), ("",) * n)
 

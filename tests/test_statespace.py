@@ -184,6 +184,12 @@ def test_climb_angle_enters_the_plant_eq_5_41_5_82(fc2):
     (lambda: fd.StateSpace([[1.0]], "B", ("x",), ("",)), "B"),
     (lambda: fd.as_state_space("A"), "system"),
     (lambda: fd.as_state_space([[1.0, float("inf")], [0.0, 1.0]]), "system"),
+    # StateSpace and as_state_space share one square-matrix check
+    (lambda: fd.StateSpace(None, None, ("x",), ("",)), "A: expected a square matrix"),
+    (lambda: fd.StateSpace([[1.0, float("nan")], [0.0, 1.0]], None, ("a", "b"), ("", "")),
+     "A: contains a non-finite"),
+    (lambda: fd.as_state_space(np.ones((2, 3))), "system: expected a non-empty square"),
+    (lambda: fd.as_state_space(None, name="plant"), "plant: expected a StateSpace"),
     (lambda: fd.state_conversion(3, "q"), "states"),
     (lambda: fd.longitudinal("fc"), "fc"),
     (lambda: fd.lateral_implicit(None), "fc"),
