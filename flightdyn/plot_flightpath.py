@@ -139,7 +139,25 @@ def _check_symbols(symbols) -> int:
     return int(symbols)
 
 
-class _PathPlot(Drawn):
+class _SymbolsPlot(Drawn):
+    """A view with aircraft symbols at ``symbols`` samples of ``fp`` and an optional moving
+    ``marker`` (what the path views and the view from behind share)."""
+
+    fp: FlightPath
+    symbols: int
+    marker: Polygon | None
+
+    @property
+    def animated(self) -> list:
+        return [self.marker] if self.marker is not None else []
+
+    @property
+    def sample_indices(self) -> np.ndarray:
+        """Indices into ``fp.t`` of the times where symbols are drawn."""
+        return _sample_indices(self.fp.t.size, self.symbols)
+
+
+class _PathPlot(_SymbolsPlot):
     """A path in a plane (along-track distance against an offset) with symbols."""
 
     outline: np.ndarray
@@ -176,15 +194,6 @@ class _PathPlot(Drawn):
 
     def _angle(self, fp) -> np.ndarray:
         return getattr(fp, self.angle_name)
-
-    @property
-    def animated(self) -> list:
-        return [self.marker] if self.marker is not None else []
-
-    @property
-    def sample_indices(self) -> np.ndarray:
-        """Indices into ``fp.t`` of the times where symbols are drawn."""
-        return _sample_indices(self.fp.t.size, self.symbols)
 
     def update(self, fp=None, exaggeration=None):
         """Draw a new path (or the same one at a new exaggeration) on the same artists."""
@@ -353,7 +362,7 @@ def plot_ground_track(fp, *, ax=None, exaggeration=None, symbols: int = 9,
                       "use plot_vertical_path")
 
 
-class RearViewPlot(Drawn):
+class RearViewPlot(_SymbolsPlot):
     """The aircraft seen from behind at intervals along a time axis, banked by phi.
 
     Each symbol is drawn in display space (so it is undistorted whatever the axes'
@@ -383,14 +392,6 @@ class RearViewPlot(Drawn):
         self.fp = None
         self.update(fp)
         self.stale_static = False
-
-    @property
-    def animated(self) -> list:
-        return [self.marker] if self.marker is not None else []
-
-    @property
-    def sample_indices(self) -> np.ndarray:
-        return _sample_indices(self.fp.t.size, self.symbols)
 
     def _transform(self, t: float, phi: float):
         # inches -> display pixels -> translated to the data point (t, 0)
