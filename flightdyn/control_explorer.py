@@ -178,8 +178,14 @@ class InputExplorer(Explorer):
             "duration [s]", sorted({k / 2 for k in range(1, 21)} | {duration}), duration,
             ".1f", width="360px"))
         c = self.controls
+        c["shape"].observe(self._duration_used, names="value")
+        self._duration_used()
         self.start([[c["input"]], [c["shape"], c["condition"]],
                     [c["amplitude"], c["duration"]]])
+
+    def _duration_used(self, change=None) -> None:
+        # a step has no duration: its slider is greyed out rather than moving nothing
+        self.controls["duration"].disabled = self.controls["shape"].value == "step"
 
     def params(self) -> InputParams:
         c = self.controls

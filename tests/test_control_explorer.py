@@ -133,6 +133,19 @@ def test_explorers_wiring_same_artists_new_data(fc2):
     y.close()
 
 
+def test_step_greys_out_the_duration_slider():
+    # a step has no duration: moving that slider would change nothing, so it is disabled
+    e = ce.input_explorer(shape="step", backend="image")
+    assert e.controls["duration"].disabled
+    e.controls["shape"].value = "pulse"
+    assert not e.controls["duration"].disabled
+    e.controls["duration"].value = 3.0
+    assert "3.0 s" in e.summary()
+    e.controls["shape"].value = "step"
+    assert e.controls["duration"].disabled
+    e.close()
+
+
 @pytest.mark.parametrize("make", [ce.input_explorer, ce.yaw_damper_explorer])
 def test_explorers_fit_a_laptop_column(make):
     # the browser test's laptop fit (1366 x 768, file browser open), checked from Python:

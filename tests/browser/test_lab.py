@@ -375,13 +375,21 @@ class Explorer:
         self.box.scroll_into_view_if_needed()
 
     def controls(self) -> list[tuple[str, object]]:
-        """(name, slider view) for each slider in the box, in DOM order."""
+        """(name, slider view) for each enabled slider in the box, in DOM order.
+
+        A disabled slider (ipywidgets sets the ``disabled`` attribute on its track, e.g.
+        the pulse duration while the input is a step) cannot move: it is left out, and
+        the report says so."""
         out = []
         sliders = self.box.locator(".widget-slider")
         for i in range(sliders.count()):
             slider = sliders.nth(i)
             names = re.findall(r"flightdyn-control-(\S+)", slider.get_attribute("class") or "")
-            out.append((names[0] if names else f"slider{i + 1}", slider))
+            name = names[0] if names else f"slider{i + 1}"
+            if slider.locator("[disabled]").count():
+                print(f"explorer {self.index}: slider {name!r} is disabled; not moved")
+                continue
+            out.append((name, slider))
         return out
 
     def dropdowns(self) -> list[tuple[str, object]]:
