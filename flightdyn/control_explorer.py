@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from . import control, plotting
-from .aircraft import Aircraft, FlightCondition, load_aircraft
+from .aircraft import Aircraft, FlightCondition
 from .errors import InputError
 from .modal import mode_roots, modes
 from .report import format_mode_table, mode_table_html
@@ -35,6 +35,8 @@ from .widgets import (
     exact_slider,
     exact_values,
     memo,
+    resolve_aircraft,
+    resolve_condition,
 )
 
 __all__ = [
@@ -60,19 +62,6 @@ _DAMPER_MARGINS = dict(left=0.08, right=0.985, bottom=0.1, top=0.94, wspace=0.45
 def _f(x: float, d: int = 5) -> str:
     """Signed fixed decimals without a negative zero."""
     return f"{round(float(x), d) + 0.0:+.{d}f}"
-
-
-def _aircraft(aircraft) -> Aircraft:
-    if isinstance(aircraft, Aircraft):
-        return aircraft
-    if not isinstance(aircraft, str):
-        raise InputError(f"aircraft: expected a name such as 'b747' or an Aircraft, got "
-                         f"{type(aircraft).__name__}")
-    return load_aircraft(aircraft)
-
-
-def _condition(ac: Aircraft, condition) -> FlightCondition:
-    return ac.condition(str(condition))
 
 
 def _condition_dropdown(ac: Aircraft, fc: FlightCondition):
@@ -157,8 +146,8 @@ class InputExplorer(Explorer):
                  amplitude=1.0, duration=2.0, *, backend: str = "auto"):
         import ipywidgets as W
 
-        self.aircraft = _aircraft(aircraft)
-        fc = _condition(self.aircraft, condition)
+        self.aircraft = resolve_aircraft(aircraft)
+        fc = resolve_condition(self.aircraft, condition)
         if input not in INPUTS:
             raise InputError(f"input: expected one of {', '.join(INPUTS)}, got {input!r}")
         if shape not in SHAPES:
@@ -189,7 +178,7 @@ class InputExplorer(Explorer):
 
     def params(self) -> InputParams:
         c = self.controls
-        return InputParams(_condition(self.aircraft, c["condition"].value), c["input"].value,
+        return InputParams(resolve_condition(self.aircraft, c["condition"].value), c["input"].value,
                            c["shape"].value, c["amplitude"].value, c["duration"].value)
 
     @staticmethod
@@ -377,8 +366,8 @@ class YawDamperExplorer(Explorer):
                  backend: str = "auto"):
         import ipywidgets as W
 
-        self.aircraft = _aircraft(aircraft)
-        fc = _condition(self.aircraft, condition)
+        self.aircraft = resolve_aircraft(aircraft)
+        fc = resolve_condition(self.aircraft, condition)
         gain = _number_in(gain, *GAIN_RANGE, "gain", "s")
         if washout not in WASHOUTS:
             raise InputError(f"washout: expected one of {WASHOUTS} s (0 = none), got "
@@ -395,7 +384,7 @@ class YawDamperExplorer(Explorer):
 
     def params(self) -> YawDamperParams:
         c = self.controls
-        return YawDamperParams(_condition(self.aircraft, c["condition"].value),
+        return YawDamperParams(resolve_condition(self.aircraft, c["condition"].value),
                                c["gain"].value, c["washout"].value)
 
     @staticmethod

@@ -97,6 +97,8 @@ __all__ = [
     "active_backend",
     "exact_values",
     "exact_options",
+    "resolve_aircraft",
+    "resolve_condition",
     "value_label",
     "exact_slider",
     "memo",
@@ -104,9 +106,10 @@ __all__ = [
     "TABLE_STYLE",
 ]
 
-#: Slider bounds and sweep ranges. Static margin: Fig. 5.7 (0.22 to -0.05, extended
-#: to 0.30); C_l_beta: Fig. 5.11 (-0.041 to -0.561); C_n_beta: Fig. 5.12 (-0.07 to 0.69).
-SM_RANGE = (0.30, -0.05)
+#: Slider bounds and sweep ranges. Static margin: Fig. 5.7 (0.22 to -0.05, or from the
+#: condition's nominal where that is larger); C_l_beta: Fig. 5.11 (-0.041 to -0.561);
+#: C_n_beta: Fig. 5.12 (-0.07 to 0.69).
+SM_RANGE = (0.22, -0.05)
 CL_BETA_RANGE = (-0.041, -0.561)
 CN_BETA_RANGE = (-0.07, 0.69)
 #: Root-locus explorer: (axis, default sweep (start, stop), outer bounds).
@@ -480,7 +483,9 @@ class Explorer(abc.ABC):
 
 # -- shared helpers -----------------------------------------------------------------------
 
-def _aircraft(aircraft) -> Aircraft:
+def resolve_aircraft(aircraft) -> Aircraft:
+    """An explorer's ``aircraft`` argument: an Aircraft, or a name for :func:`load_aircraft`
+    (an unknown name is an InputError listing the available aircraft)."""
     if isinstance(aircraft, Aircraft):
         return aircraft
     if not isinstance(aircraft, str):
@@ -495,7 +500,8 @@ def _aircraft(aircraft) -> Aircraft:
                          + ", ".join(available_aircraft())) from None
 
 
-def _condition(ac: Aircraft, condition) -> FlightCondition:
+def resolve_condition(ac: Aircraft, condition) -> FlightCondition:
+    """An explorer's ``condition`` argument (a condition number, int or str) of ``ac``."""
     try:
         return ac.condition(condition)
     except InputError as exc:
@@ -579,8 +585,8 @@ class _AircraftExplorer(Explorer):
     def _setup_aircraft(self, aircraft, condition):
         import ipywidgets as W
 
-        self.aircraft = _aircraft(aircraft)
-        fc = _condition(self.aircraft, condition)
+        self.aircraft = resolve_aircraft(aircraft)
+        fc = resolve_condition(self.aircraft, condition)
         options = [(f"{c.number}: h = {c.altitude:,.0f} ft, M = {c.mach:.3g}", c.number)
                    for c in self.aircraft]
         self.add_control("condition", W.Dropdown(options=options, value=fc.number,
@@ -751,12 +757,21 @@ class LongitudinalState(ExplorerState):
 
 
 def _sm_range(fc) -> tuple[float, float]:
-    """Static-margin slider range: -0.05 to 0.30, or to the nominal if larger."""
-    return SM_RANGE[1], max(SM_RANGE[0], math.ceil(fc.static_margin / 0.05) * 0.05)
+    """Static-margin slider range: -0.05 to 0.22 (Fig. 5.7), or to the nominal if larger."""
+    return SM_RANGE[1], max(SM_RANGE[0], fc.static_margin)
+
+
+def _sm_values(fc, *extra) -> tuple[float, ...]:
+    """Slider values: 0.001 steps, the nominal, and the condition's critical static margins
+    to 4 decimals (0.0158 and 0.0021 at condition 2), so a student can stop on them."""
+    crit = [round(c.value, 4) for c in _longitudinal_condition(fc)[3] if c.resolved]
+    lo, hi = _sm_range(fc)
+    return exact_values(lo, hi, 3, [fc.static_margin, *(v for v in crit if lo <= v <= hi),
+                                    *extra])
 
 
 def _sm_options(fc):
-    return exact_options(exact_values(*_sm_range(fc), 3, [fc.static_margin]))
+    return exact_options(_sm_values(fc))
 
 
 def _longitudinal_condition(fc):
@@ -774,8 +789,9 @@ def _longitudinal_condition(fc):
 class LongitudinalExplorer(_AircraftExplorer):
     """Static margin and flight condition: response, phasors, locus, mode table.
 
-    Controls: ``static_margin`` (0.001 steps from -0.05 to 0.30, or to the nominal
-    value if larger, and the nominal value itself; C_m_alpha = -C_L_alpha SM) and
+    Controls: ``static_margin`` (0.001 steps from -0.05 to 0.22 as in Fig. 5.7, or to the
+    nominal value if larger, plus the nominal value and the condition's critical static
+    margins to 4 decimals; C_m_alpha = -C_L_alpha SM) and
     ``condition``. The figure shows the response of the scaled plant (Eq. 5.59) to a
     unit alpha perturbation on two time scales (Fig. 5.6), the phasors of the short
     period and phugoid (Fig. 5.5), and the locus of the roots over the slider's range
@@ -790,7 +806,7 @@ class LongitudinalExplorer(_AircraftExplorer):
         fc = self._setup_aircraft(aircraft, condition)
         sm = fc.static_margin if static_margin is None else static_margin
         sm = _in_range(sm, *_sm_range(fc), "static_margin", "fraction of the mean chord")
-        values = exact_values(*_sm_range(fc), 3, [fc.static_margin, sm])
+        values = _sm_values(fc, sm)
         self.add_control("static_margin", exact_slider("static margin", values, sm,
                                                        width="420px"))
         self.start([[self.controls["static_margin"], self.controls["condition"]]])

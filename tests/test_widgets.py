@@ -135,9 +135,11 @@ def test_longitudinal_compute(fc2):
 
     t = s.t_short[100]
     np.testing.assert_allclose(s.x_short[100], expm(scaled.A * t) @ x0, atol=1e-9)
-    assert s.locus.values[0] == pytest.approx(0.30) and s.locus.values[-1] == pytest.approx(-0.05)
+    # Fig. 5.7 spans 0.22 -> -0.05; condition 2's nominal 0.22105 is the top
+    assert s.locus.values[0] == pytest.approx(fc2.static_margin)
+    assert s.locus.values[-1] == pytest.approx(-0.05)
     assert [c.value for c in s.critical] == pytest.approx(
-        [c.value for c in loci.critical_values(fc2, "static_margin", (0.30, -0.05))])
+        [c.value for c in loci.critical_values(fc2, "static_margin", (fc2.static_margin, -0.05))])
     assert "static margin = 0.0500 (nominal 0.2211)" in s.summary
     assert "static margin = 0.050" in s.status_html
     # the per-condition part is computed once
@@ -258,7 +260,10 @@ def lon_ex():
 
 def test_longitudinal_controls(lon_ex, fc2):
     v = _values(lon_ex.controls["static_margin"])
-    assert v[0] == -0.05 and v[-1] == 0.30 and fc2.static_margin in v
+    assert v[0] == -0.05 and v[-1] == fc2.static_margin  # Fig. 5.7: 0.22 -> -0.05
+    # the slider stops on Fig. 5.7's critical values (to the 4 decimals the notes print)
+    assert 0.0158 in v and 0.0021 in v and 0.0 in v
+    assert v[v.index(0.0158) - 1] == 0.015 and v[v.index(0.0158) + 1] == 0.016
     assert lon_ex.controls["static_margin"].value == fc2.static_margin
     assert set(lon_ex.controls) == {"static_margin", "condition"}
     assert lon_ex.controls["condition"].value == "2"
@@ -425,7 +430,7 @@ def test_root_locus_critical_values_listed_and_marked(rl_ex, fc2):
     assert set(rl_ex.controls) == {"parameter", "range", "value", "condition"}
     for name, w in rl_ex.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
-    crit = loci.critical_values(fc2, "static_margin", (0.30, -0.05))
+    crit = loci.critical_values(fc2, "static_margin", (0.22, -0.05))  # Fig. 5.7's range
     assert [c.value for c in rl_ex.state.critical] == pytest.approx([c.value for c in crit])
     html = rl_ex.critical_html.value
     assert "short period: critical damping at 0.0158 (pair becomes real)" in html  # Fig. 5.7
