@@ -9,6 +9,7 @@ are not in the tables and are zero.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from dataclasses import replace as _replace
 
 from .aircraft import FlightCondition
 from .errors import InputError
@@ -79,6 +80,33 @@ class Derivatives:
     def as_dict(self) -> dict[str, float]:
         """All derivatives by name."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def replace(self, **changes: float) -> Derivatives:
+        """A copy with some derivatives changed: a what-if on the dimensional derivatives.
+
+        Use it to see what one derivative does (``derivs.replace(M_q=-0.4381)``: the
+        notes' printed value) or to put a rounded value back. Nothing else is recomputed:
+        the derivatives are independent numbers here, unlike ``FlightCondition.replace``,
+        which changes a coefficient and recomputes everything that follows from it.
+
+        Parameters
+        ----------
+        **changes : float
+            Derivative name (a field of this class, units in :data:`DERIVATIVE_UNITS`)
+            and its new value.
+
+        Returns
+        -------
+        Derivatives
+        """
+        from ._checks import number
+
+        known = {f.name for f in fields(self)}
+        for name in changes:
+            if name not in known:
+                raise InputError(f"replace: unknown derivative {name!r}; known: "
+                                 + ", ".join(sorted(known)))
+        return _replace(self, **{k: number(v, k) for k, v in changes.items()})
 
 
 def dimensional_derivatives(fc: FlightCondition) -> Derivatives:

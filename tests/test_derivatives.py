@@ -110,3 +110,24 @@ def test_as_derivatives_coerces_or_names_the_argument(fc2):
         fd.as_derivatives(3)
     with pytest.raises(fd.InputError, match="^fc: expected a FlightCondition"):
         fd.dimensional_derivatives(d)
+
+
+def test_replace_changes_only_the_named_derivatives(d2):
+    # the notes' printed M_q of Eq. (5.51); every other derivative stays as computed
+    d = d2.replace(M_q=-0.4381)
+    assert d.M_q == -0.4381 and d2.M_q != -0.4381
+    changed = {k for k, v in d.as_dict().items() if v != d2.as_dict()[k]}
+    assert changed == {"M_q"}
+    # the plant built from it uses the new M_q: A[2, 2] = M_q + M_wdot u0 (Eq. 5.47), and
+    # M_q + M_wdot (u0 + Z_q) / (1 - Z_wdot) when the q-row of Eq. (5.44) is solved exactly
+    assert fd.longitudinal(d, exact=False).A[2, 2] == pytest.approx(
+        -0.4381 + d.M_wdot * d.u0, rel=1e-12)
+    assert fd.longitudinal(d).A[2, 2] == pytest.approx(
+        -0.4381 + d.M_wdot * (d.u0 + d.Z_q) / (1 - d.Z_wdot), rel=1e-12)
+
+
+@pytest.mark.parametrize("bad, where", [({"M_qq": 1.0}, "M_qq"), ({"M_q": "x"}, "M_q"),
+                                        ({"N_v": float("nan")}, "N_v")])
+def test_replace_names_a_bad_argument(d2, bad, where):
+    with pytest.raises(fd.InputError, match=where):
+        d2.replace(**bad)
