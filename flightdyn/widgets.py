@@ -71,6 +71,7 @@ from . import loci, phasors, plotting, response
 from ._checks import number
 from .aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from .errors import DataError, InputError
+from .flying_qualities import BEYOND_LEVEL_3, flying_qualities
 from .modal import damping_case, modes, second_order_roots
 from .report import format_mode_table, format_roots, mode_table_html
 from .statespace import lateral, longitudinal, spring_mass_damper
@@ -579,6 +580,51 @@ def _status_html(values: str, status: str) -> str:
             f"<span style='color:{color}'>{html.escape(status or 'stable')}</span>")
 
 
+#: Width of the "Level regions" checkbox [px]: fits beside a 420 px slider and a dropdown
+#: in the 934 px explorer box (tests/layout_budget.py).
+LEVELS_CHECKBOX_WIDTH = "160px"
+
+
+def _levels_checkbox(value: bool = False):
+    """The ``levels`` control: shade the MIL-F-8785C Level 1/2 regions on the s-plane."""
+    import ipywidgets as W
+
+    return W.Checkbox(description="Level regions", value=bool(value), indent=False,
+                      layout=W.Layout(width=LEVELS_CHECKBOX_WIDTH))
+
+
+def mode_levels(fc: FlightCondition, names) -> dict:
+    """MIL-F-8785C levels ``{mode: level}`` of the modes ``names`` at ``fc``
+    (:func:`flightdyn.flying_qualities`, category and class from the data file);
+    ``{}`` when the data file gives no category for the condition."""
+    if not fc.category:
+        return {}
+    lv = flying_qualities(fc).levels
+    return {n: lv[n] for n in names if n in lv}
+
+
+def levels_text(levels: dict) -> str:
+    """Short text of mode levels: 'short period L1, phugoid L2' ('beyond L3' for 4)."""
+    if not levels:
+        return "levels: no flight-phase category in the data file"
+    return ", ".join(f"{m} " + ("beyond L3" if v >= BEYOND_LEVEL_3 else f"L{v}")
+                     for m, v in levels.items())
+
+
+def _with_levels(status_html: str, levels: dict) -> str:
+    return f"{status_html} · {html.escape(levels_text(levels))}"
+
+
+def _category_text(fc) -> str:
+    return f"Class {fc.aircraft_class or '?'}, Category {fc.category or '?'}"
+
+
+def _show_regions(regions, visible: bool) -> None:
+    """Toggle an overlay only when it changes (set_visible forces a full redraw)."""
+    if regions.visible != bool(visible):
+        regions.set_visible(visible)
+
+
 class _AircraftExplorer(Explorer):
     """An aircraft and a ``condition`` dropdown."""
 
@@ -732,6 +778,7 @@ class LongitudinalParams:
 
     fc: FlightCondition
     static_margin: float
+    levels: bool = False  # the "Level regions" checkbox
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -754,6 +801,7 @@ class LongitudinalState(ExplorerState):
     status: str
     locus: Any
     critical: tuple
+    levels: dict = field(default_factory=dict)  # {mode: MIL-F-8785C level}
 
 
 def _sm_range(fc) -> tuple[float, float]:
@@ -801,7 +849,7 @@ class LongitudinalExplorer(_AircraftExplorer):
     title = "longitudinal"
 
     def __init__(self, aircraft="b747", condition=2, static_margin=None, *,
-                 backend: str = "auto"):
+                 levels: bool = False, backend: str = "auto"):
         super().__init__((9.2, 6.4), backend=backend)
         fc = self._setup_aircraft(aircraft, condition)
         sm = fc.static_margin if static_margin is None else static_margin
@@ -809,10 +857,13 @@ class LongitudinalExplorer(_AircraftExplorer):
         values = _sm_values(fc, sm)
         self.add_control("static_margin", exact_slider("static margin", values, sm,
                                                        width="420px"))
-        self.start([[self.controls["static_margin"], self.controls["condition"]]])
+        self.add_control("levels", _levels_checkbox(levels))
+        c = self.controls
+        self.start([[c["static_margin"], c["condition"], c["levels"]]])
 
     def params(self) -> LongitudinalParams:
-        return LongitudinalParams(self.fc, self.controls["static_margin"].value)
+        c = self.controls
+        return LongitudinalParams(self.fc, c["static_margin"].value, c["levels"].value)
 
     def linked(self, name, value):
         if name != "condition":
@@ -835,6 +886,7 @@ class LongitudinalExplorer(_AircraftExplorer):
         status = plotting.status_label(_unstable(ms))
         table = format_mode_table(ms)
         crit_text = "; ".join(_critical_text(c) for c in crit) or "none"
+        lv = mode_levels(fcv, ("short period", "phugoid"))
         headline = f"{fc.label}, static margin = {sm:.4f}"
         summary = "\n".join([
             f"{fc.label}: static margin = {sm:.4f} (nominal {fc.static_margin:.4f})",
@@ -845,14 +897,16 @@ class LongitudinalExplorer(_AircraftExplorer):
             "current roots marked",
             f"critical values: {crit_text}",
             table,
+            f"MIL-F-8785C ({_category_text(fc)}): {levels_text(lv)}",
         ])
         return LongitudinalState(
             params=params, fc=fcv, plant=plant, modes=ms, x0=x0, t_short=t_short,
             t_long=t_long, x_short=_free(plant, x0, t_short), x_long=_free(plant, x0, t_long),
             phasors=phs, roots=roots, names=names, status=status, locus=locus, critical=crit,
             headline=headline, summary=summary, mode_table_text=table,
-            mode_table_html=mode_table_html(ms),
-            status_html=_status_html(f"static margin = {value_label(sm)}", status))
+            mode_table_html=mode_table_html(ms), levels=lv,
+            status_html=_with_levels(
+                _status_html(f"static margin = {value_label(sm)}", status), lv))
 
     def build(self, fig, s):
         gs = fig.add_gridspec(2, 4, height_ratios=[1.0, 1.15],
@@ -866,16 +920,26 @@ class LongitudinalExplorer(_AircraftExplorer):
         self.phasor_plots = [plotting.plot_phasor(ph, ax=fig.add_subplot(gs[1, k]),
                                                   title=ph.mode)
                              for k, ph in enumerate(s.phasors)]
+        self.locus_ax = fig.add_subplot(gs[1, 2])
         self.locus_plot = plotting.plot_root_locus(
-            s.locus, ax=fig.add_subplot(gs[1, 2]), zoom_ax=fig.add_subplot(gs[1, 3]),
+            s.locus, ax=self.locus_ax, zoom_ax=fig.add_subplot(gs[1, 3]),
             current=s.roots, current_names=s.names, critical=s.critical)
         self._shown_locus = s.locus
-        return [self.response_plot, *self.phasor_plots, self.locus_plot]
+        # MIL-F-8785C short-period regions (static: toggling them redraws all)
+        self.regions = plotting.plot_level_regions(
+            self.locus_ax, "short period", s.params.fc.category or "B", fc=s.params.fc)
+        self.regions.set_visible(s.params.levels)
+        self._regions_condition = s.params.fc.number
+        return [self.response_plot, *self.phasor_plots, self.locus_plot, self.regions]
 
     def draw(self, s):
         if s.locus is not self._shown_locus:  # a new condition
             self.locus_plot.set_locus(s.locus, s.critical, rescale=True)
             self._shown_locus = s.locus
+        if s.params.fc.number != self._regions_condition:
+            self.regions.update(fc=s.params.fc, category=s.params.fc.category or None)
+            self._regions_condition = s.params.fc.number
+        _show_regions(self.regions, s.params.levels)
         self.response_plot.update((s.t_short, s.x_short), (s.t_long, s.x_long),
                                   status=s.status, unstable=bool(s.status))
         for plot, ph in zip(self.phasor_plots, s.phasors):
@@ -884,6 +948,7 @@ class LongitudinalExplorer(_AircraftExplorer):
 
 
 def longitudinal_explorer(aircraft="b747", condition=2, static_margin=None, *,
+                          levels: bool = False,
                           backend: str = "auto") -> LongitudinalExplorer:
     """Static-margin slider for the longitudinal modes (Figs. 5.5-5.7).
 
@@ -896,6 +961,9 @@ def longitudinal_explorer(aircraft="b747", condition=2, static_margin=None, *,
     static_margin : float, optional
         Initial static margin [fraction of cbar], default the condition's own
         (-C_m_alpha / C_L_alpha); within [-0.05, 0.30].
+    levels : bool
+        Start with the "Level regions" checkbox on (MIL-F-8785C short-period Level 1/2
+        regions shaded on the locus).
     backend : {'auto', 'ipympl', 'image'}
 
     Raises
@@ -903,7 +971,8 @@ def longitudinal_explorer(aircraft="b747", condition=2, static_margin=None, *,
     InputError
         Unknown aircraft or condition, or a static margin outside the slider range.
     """
-    return LongitudinalExplorer(aircraft, condition, static_margin, backend=backend)
+    return LongitudinalExplorer(aircraft, condition, static_margin, levels=levels,
+                                backend=backend)
 
 
 # -- lateral/directional ------------------------------------------------------------------
@@ -915,6 +984,7 @@ class LateralParams:
     fc: FlightCondition
     Cl_beta: float
     Cn_beta: float
+    levels: bool = False  # the "Level regions" checkbox
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -938,6 +1008,7 @@ class LateralState(ExplorerState):
     status: str
     loci: dict = field(default_factory=dict)
     views: dict = field(default_factory=dict)
+    levels: dict = field(default_factory=dict)  # {mode: MIL-F-8785C level}
 
 
 #: Lateral loci: points per locus and samples of critical_values (which refines each
@@ -1010,7 +1081,7 @@ class LateralExplorer(_AircraftExplorer):
     title = "lateral"
 
     def __init__(self, aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *,
-                 backend: str = "auto"):
+                 levels: bool = False, backend: str = "auto"):
         super().__init__((9.2, 6.4), backend=backend)
         fc = self._setup_aircraft(aircraft, condition)
         ra, rb = _lat_ranges(fc)
@@ -1020,14 +1091,16 @@ class LateralExplorer(_AircraftExplorer):
             "C_lβ", exact_values(*ra, 3, [fc["Cl_beta"], a]), a))
         self.add_control("Cn_beta", exact_slider(
             "C_nβ", exact_values(*rb, 3, [fc["Cn_beta"], b]), b))
+        self.add_control("levels", _levels_checkbox(levels))
         self._drawn_condition = None
         self._shown = {}
         c = self.controls
-        self.start([[c["Cl_beta"], c["Cn_beta"]], [c["condition"]]])
+        self.start([[c["Cl_beta"], c["Cn_beta"]], [c["condition"], c["levels"]]])
 
     def params(self) -> LateralParams:
         c = self.controls
-        return LateralParams(self.fc, c["Cl_beta"].value, c["Cn_beta"].value)
+        return LateralParams(self.fc, c["Cl_beta"].value, c["Cn_beta"].value,
+                             c["levels"].value)
 
     def linked(self, name, value):
         if name != "condition":
@@ -1057,6 +1130,7 @@ class LateralExplorer(_AircraftExplorer):
             return "; ".join(_critical_text(c) for c in loci_now[name][1]) or "none"
 
         la, lb = loci_now["Cl_beta"][0], loci_now["Cn_beta"][0]
+        lv = mode_levels(fcv, ("dutch roll", "roll", "spiral"))
         summary = "\n".join([
             f"{fc.label}: Cl_beta = {a:.4f}, Cn_beta = {b:.4f} "
             f"(nominal {fc['Cl_beta']:.4f}, {fc['Cn_beta']:.4f})",
@@ -1068,15 +1142,16 @@ class LateralExplorer(_AircraftExplorer):
             f"locus 2: Cn_beta from {lb.values[0]:.4g} to {lb.values[-1]:.4g} at "
             f"Cl_beta = {a:.4f}; critical values: {crit_text('Cn_beta')}",
             table,
+            f"MIL-F-8785C ({_category_text(fc)}): {levels_text(lv)}",
         ])
         return LateralState(
             params=params, fc=fcv, plant=plant, modes=ms, x0=x0, t_short=ts, t_long=tl,
             x_short=_free(plant, x0, ts), x_long=_free(plant, x0, tl), phasor=ph,
             roots=roots, names=names, status=status, loci=loci_now, views=views,
             headline=f"{fc.label}, Cl_beta = {a:.4f}, Cn_beta = {b:.4f}", summary=summary,
-            mode_table_text=table, mode_table_html=mode_table_html(ms),
-            status_html=_status_html(
-                f"C_lβ = {value_label(a)}, C_nβ = {value_label(b)}", status))
+            mode_table_text=table, mode_table_html=mode_table_html(ms), levels=lv,
+            status_html=_with_levels(_status_html(
+                f"C_lβ = {value_label(a)}, C_nβ = {value_label(b)}", status), lv))
 
     def build(self, fig, s):
         gs = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.2], width_ratios=[0.8, 1.1, 1.1],
@@ -1097,10 +1172,22 @@ class LateralExplorer(_AircraftExplorer):
                                           current_names=s.names)
             lp.dynamic = True  # the branches move on every slider move: blit them too
             self.locus_plots[name] = lp
-        return [self.response_plot, self.phasor_plot, *self.locus_plots.values()]
+        # MIL-F-8785C Dutch-roll regions on both loci (static: toggling redraws all)
+        fc = s.params.fc
+        self.regions = {name: plotting.plot_level_regions(lp.ax, "dutch roll",
+                                                          fc.category or "B", fc=fc)
+                        for name, lp in self.locus_plots.items()}
+        for r in self.regions.values():
+            r.set_visible(s.params.levels)
+        return [self.response_plot, self.phasor_plot, *self.locus_plots.values(),
+                *self.regions.values()]
 
     def draw(self, s):
         fresh = s.params.fc.number != self._drawn_condition
+        for r in self.regions.values():
+            if fresh and self._drawn_condition is not None:
+                r.update(fc=s.params.fc, category=s.params.fc.category or None)
+            _show_regions(r, s.params.levels)
         for name, lp in self.locus_plots.items():
             locus, crit = s.loci[name]
             if fresh or self._shown.get(name) is not locus:
@@ -1120,7 +1207,7 @@ class LateralExplorer(_AircraftExplorer):
 
 
 def lateral_explorer(aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *,
-                     backend: str = "auto") -> LateralExplorer:
+                     levels: bool = False, backend: str = "auto") -> LateralExplorer:
     """C_l_beta and C_n_beta sliders for the lateral/directional modes (Figs. 5.9-5.12).
 
     Parameters
@@ -1130,6 +1217,9 @@ def lateral_explorer(aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *
     Cl_beta, Cn_beta : float, optional
         Initial values [per rad], default the condition's own; within
         [-0.561, -0.041] and [-0.07, 0.69].
+    levels : bool
+        Start with the "Level regions" checkbox on (MIL-F-8785C Dutch-roll Level 1/2
+        regions shaded on both loci).
     backend : {'auto', 'ipympl', 'image'}
 
     Raises
@@ -1137,7 +1227,8 @@ def lateral_explorer(aircraft="b747", condition=2, Cl_beta=None, Cn_beta=None, *
     InputError
         Unknown aircraft or condition, or a value outside its slider range.
     """
-    return LateralExplorer(aircraft, condition, Cl_beta, Cn_beta, backend=backend)
+    return LateralExplorer(aircraft, condition, Cl_beta, Cn_beta, levels=levels,
+                           backend=backend)
 
 
 # -- root locus ------------------------------------------------------------------------------
@@ -1151,6 +1242,7 @@ class RootLocusParams:
     start: float
     stop: float
     value: float
+    levels: bool = False  # the "Level regions" checkbox
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -1167,6 +1259,7 @@ class RootLocusState(ExplorerState):
     locus: Any
     critical: tuple
     critical_html: str
+    levels: dict = field(default_factory=dict)  # {mode: MIL-F-8785C level}
 
 
 def _nominal(fc, parameter) -> float:
@@ -1196,7 +1289,7 @@ class RootLocusExplorer(_AircraftExplorer):
     N_LOCUS = 201
 
     def __init__(self, aircraft="b747", condition=2, parameter="static_margin", values=None,
-                 value=None, *, backend: str = "auto"):
+                 value=None, *, levels: bool = False, backend: str = "auto"):
         import ipywidgets as W
 
         if parameter not in LOCUS_PARAMETERS:
@@ -1221,10 +1314,11 @@ class RootLocusExplorer(_AircraftExplorer):
             layout=W.Layout(width="420px")))
         self.add_control("value", exact_slider("value", [o[1] for o in value_options], v,
                                                width="420px"))
+        self.add_control("levels", _levels_checkbox(levels))
         self.critical_html = W.HTML(value="")
         self.critical_html.add_class("flightdyn-critical-values")
         c = self.controls
-        self.start([[c["parameter"], c["condition"]], [c["range"], c["value"]]],
+        self.start([[c["parameter"], c["condition"], c["levels"]], [c["range"], c["value"]]],
                    extra=[self.critical_html])
 
     @staticmethod
@@ -1247,7 +1341,8 @@ class RootLocusExplorer(_AircraftExplorer):
         c = self.controls
         lo, hi = c["range"].value
         start, stop = (hi, lo) if self._descending else (lo, hi)
-        return RootLocusParams(self.fc, c["parameter"].value, start, stop, c["value"].value)
+        return RootLocusParams(self.fc, c["parameter"].value, start, stop, c["value"].value,
+                               c["levels"].value)
 
     def linked(self, name, value):
         c = self.controls
@@ -1294,6 +1389,8 @@ class RootLocusExplorer(_AircraftExplorer):
         status = plotting.status_label(_unstable(ms))
         table = format_mode_table(ms)
         lines = [f"{k + 1}. {_critical_text(c)}" for k, c in enumerate(crit)]
+        lv = mode_levels(fcv, ("short period", "phugoid") if axis == "longitudinal"
+                         else ("dutch roll", "roll", "spiral"))
         summary = "\n".join([
             f"{fc.label}: {p} = {v:.4f} (nominal {_nominal(fc, p):.4f}), {axis} plant",
             f"locus: {p} from {start:.4g} to {stop:.4g}, current roots marked: "
@@ -1301,6 +1398,7 @@ class RootLocusExplorer(_AircraftExplorer):
             "critical values:" + ("" if lines else " none"),
             *[f"  {line}" for line in lines],
             table,
+            f"MIL-F-8785C ({_category_text(fc)}): {levels_text(lv)}",
         ])
         items = ("".join(f"<li>{html.escape(_critical_text(c))}</li>" for c in crit)
                  or "<li>none</li>")
@@ -1309,8 +1407,8 @@ class RootLocusExplorer(_AircraftExplorer):
             status=status, locus=locus, critical=crit,
             critical_html=f"<b>critical values</b> (numbered on the locus)<ol>{items}</ol>",
             headline=f"{fc.label}, {p} = {v:.4f}", summary=summary, mode_table_text=table,
-            mode_table_html=mode_table_html(ms),
-            status_html=_status_html(f"{p} = {value_label(v)}", status))
+            mode_table_html=mode_table_html(ms), levels=lv,
+            status_html=_with_levels(_status_html(f"{p} = {value_label(v)}", status), lv))
 
     def build(self, fig, s):
         ax, zoom = fig.subplots(1, 2, width_ratios=[1.4, 1.0], gridspec_kw=_MARGINS["locus"])
@@ -1318,18 +1416,38 @@ class RootLocusExplorer(_AircraftExplorer):
             s.locus, ax=ax, zoom_ax=zoom, current=s.roots, current_names=s.names,
             critical=s.critical)
         self._shown_locus = s.locus
-        return [self.locus_plot]
+        # MIL-F-8785C regions of the parameter's mode: short period for the static
+        # margin, Dutch roll for C_l_beta / C_n_beta (one shown at a time; static)
+        fc = s.params.fc
+        self.regions = {mode: plotting.plot_level_regions(ax, mode, fc.category or "B", fc=fc)
+                        for mode in self.REGION_MODES.values()}
+        self._regions_condition = {mode: fc.number for mode in self.regions}
+        for mode, r in self.regions.items():
+            r.set_visible(s.params.levels and mode == self.REGION_MODES[s.params.parameter])
+        return [self.locus_plot, *self.regions.values()]
+
+    #: The mode whose level regions the locus of each parameter shows.
+    REGION_MODES = {"static_margin": "short period", "Cl_beta": "dutch roll",
+                    "Cn_beta": "dutch roll"}
 
     def draw(self, s):
         if s.locus is not self._shown_locus:
             self.locus_plot.set_locus(s.locus, s.critical, rescale=True)
             self._shown_locus = s.locus
+        fc = s.params.fc
+        shown = self.REGION_MODES[s.params.parameter]
+        for mode, r in self.regions.items():
+            if mode == shown and self._regions_condition[mode] != fc.number:
+                r.update(fc=fc, category=fc.category or None)  # a new condition
+                self._regions_condition[mode] = fc.number
+            _show_regions(r, s.params.levels and mode == shown)
         self.locus_plot.update(s.roots, s.names)
         self.critical_html.value = s.critical_html
 
 
 def root_locus_explorer(aircraft="b747", condition=2, parameter="static_margin", values=None,
-                        value=None, *, backend: str = "auto") -> RootLocusExplorer:
+                        value=None, *, levels: bool = False,
+                        backend: str = "auto") -> RootLocusExplorer:
     """A root locus in one parameter with its critical values (Figs. 5.7, 5.11, 5.12).
 
     Parameters
@@ -1343,6 +1461,9 @@ def root_locus_explorer(aircraft="b747", condition=2, parameter="static_margin",
         [-0.8, 0.1], C_n_beta [-0.2, 0.9].
     value : float, optional
         Current value (default the condition's own, clipped to the sweep).
+    levels : bool
+        Start with the "Level regions" checkbox on (MIL-F-8785C Level 1/2 regions of
+        the short period, or of the Dutch roll for C_l_beta / C_n_beta, on the locus).
     backend : {'auto', 'ipympl', 'image'}
 
     Raises
@@ -1351,4 +1472,5 @@ def root_locus_explorer(aircraft="b747", condition=2, parameter="static_margin",
         Unknown aircraft, condition or parameter, a sweep outside the bounds, or a
         value outside the sweep.
     """
-    return RootLocusExplorer(aircraft, condition, parameter, values, value, backend=backend)
+    return RootLocusExplorer(aircraft, condition, parameter, values, value, levels=levels,
+                             backend=backend)

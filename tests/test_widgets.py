@@ -265,7 +265,7 @@ def test_longitudinal_controls(lon_ex, fc2):
     assert 0.0158 in v and 0.0021 in v and 0.0 in v
     assert v[v.index(0.0158) - 1] == 0.015 and v[v.index(0.0158) + 1] == 0.016
     assert lon_ex.controls["static_margin"].value == fc2.static_margin
-    assert set(lon_ex.controls) == {"static_margin", "condition"}
+    assert set(lon_ex.controls) == {"static_margin", "condition", "levels"}
     assert lon_ex.controls["condition"].value == "2"
     for name, w in lon_ex.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
@@ -358,7 +358,7 @@ def test_lateral_slider_ranges_cover_figs_5_11_and_5_12(lat_ex):
     a, b = _values(lat_ex.controls["Cl_beta"]), _values(lat_ex.controls["Cn_beta"])
     assert a[0] <= -0.561 and a[-1] >= -0.041
     assert b[0] <= -0.07 and b[-1] >= 0.69
-    assert set(lat_ex.controls) == {"Cl_beta", "Cn_beta", "condition"}
+    assert set(lat_ex.controls) == {"Cl_beta", "Cn_beta", "condition", "levels"}
 
 
 def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
@@ -427,7 +427,7 @@ def rl_ex():
 
 
 def test_root_locus_critical_values_listed_and_marked(rl_ex, fc2):
-    assert set(rl_ex.controls) == {"parameter", "range", "value", "condition"}
+    assert set(rl_ex.controls) == {"parameter", "range", "value", "condition", "levels"}
     for name, w in rl_ex.controls.items():
         assert f"flightdyn-control-{name}" in _classes(w)
     crit = loci.critical_values(fc2, "static_margin", (0.22, -0.05))  # Fig. 5.7's range
@@ -550,3 +550,132 @@ def test_changes_in_a_running_event_loop_are_coalesced(smd):
 
     asyncio.run(drag())
     smd.controls["zeta"].value = 0.3
+
+
+# -- MIL-F-8785C level regions and levels (issue 14, "Where students see it") ---------------------
+
+@pytest.mark.parametrize("condition, sm", [("2", 0.05), ("9", 0.15)])
+def test_longitudinal_compute_levels(b747, condition, sm):
+    fc = b747.condition(condition)
+    s = widgets.LongitudinalExplorer.compute(widgets.LongitudinalParams(fc, sm))
+    ref = fd.flying_qualities(fc.with_static_margin(sm)).levels  # independent call
+    assert s.levels == {m: ref[m] for m in ("short period", "phugoid")}
+    text = ", ".join(f"{m} L{v}" for m, v in s.levels.items())  # e.g. "short period L3, ..."
+    assert text in s.status_html
+    assert s.summary.splitlines()[-1] == (
+        f"MIL-F-8785C (Class III, Category {fc.category}): {text}")
+    assert s.params.levels is False  # the checkbox's default
+
+
+@pytest.mark.parametrize("a, b", [(-0.4, 0.3), (-0.1, 0.05)])
+def test_lateral_and_root_locus_compute_levels(fc2, a, b):
+    s = widgets.LateralExplorer.compute(widgets.LateralParams(fc2, a, b))
+    ref = fd.flying_qualities(fc2.replace(Cl_beta=a, Cn_beta=b)).levels
+    assert s.levels == {m: ref[m] for m in ("dutch roll", "roll", "spiral")}
+    assert s.summary.splitlines()[-1].endswith(
+        ", ".join(f"{m} L{v}" for m, v in s.levels.items()))
+    r = widgets.RootLocusExplorer.compute(widgets.RootLocusParams(fc2, "Cn_beta", -0.07, 0.69, b))
+    ref = fd.flying_qualities(fc2.replace(Cn_beta=b)).levels
+    assert r.levels == {m: ref[m] for m in ("dutch roll", "roll", "spiral")}
+
+
+def test_levels_text_names_beyond_level_3():
+    assert widgets.levels_text({"short period": 1, "phugoid": fd.BEYOND_LEVEL_3}) == \
+        "short period L1, phugoid beyond L3"
+
+
+def _region_xy(regions):
+    return [np.asarray(p.get_xy(), dtype=float) for p in regions.artists]
+
+
+def _same_regions(regions, mode, fc):
+    """The overlay's patches are those of a fresh plot_level_regions for fc (own figure)."""
+    from matplotlib.figure import Figure
+
+    ref = fd.plotting.plot_level_regions(Figure().add_subplot(), mode, fc.category, fc=fc)
+    assert regions.category == fc.category
+    for got, want in zip(_region_xy(regions), _region_xy(ref), strict=True):
+        np.testing.assert_allclose(got, want)
+
+
+def _check_toggle(ex, regions, ax):
+    fig = ex.figure
+    assert all(r.ax is a for r, a in zip(regions, ax))
+    assert not any(r.visible for r in regions)  # off by default
+    assert "flightdyn-control-levels" in _classes(ex.controls["levels"])
+    full, blits = ex._blit.full_draws, ex._blit.blits
+    ex.controls["levels"].value = True  # static artists: a full redraw, not a blit
+    assert (ex._blit.full_draws, ex._blit.blits) == (full + 1, blits)
+    assert all(r.visible for r in regions) and ex.state.params.levels is True
+    assert all(all(p.get_visible() for p in r.artists) for r in regions)
+    ex.controls["levels"].value = False
+    assert not any(p.get_visible() for r in regions for p in r.artists)
+    assert ex.figure is fig and all(r.ax.figure is fig for r in regions)
+
+
+def test_longitudinal_level_regions_toggle_and_follow_the_condition(b747):
+    ex = widgets.longitudinal_explorer("b747", condition=2, backend="image")
+    try:
+        _check_toggle(ex, [ex.regions], [ex.locus_ax])
+        assert ex.regions.mode == "short period"
+        _same_regions(ex.regions, "short period", b747.condition(2))
+        before = _region_xy(ex.regions)
+        ex.controls["levels"].value = True
+        ex.controls["condition"].value = "9"  # Category B, another n/alpha: a new CAP band
+        _same_regions(ex.regions, "short period", b747.condition(9))
+        assert any(a.shape != b.shape or not np.allclose(a, b)
+                   for a, b in zip(before, _region_xy(ex.regions)))
+        assert ex.regions.visible  # still on after the condition change
+        # a slider move with the regions on keeps blitting (regions are static)
+        blits = ex._blit.blits
+        ex.controls["static_margin"].value = 0.1
+        assert ex._blit.blits == blits + 1
+    finally:
+        ex.close()
+
+
+def test_lateral_level_regions_toggle_and_follow_the_condition(b747):
+    ex = widgets.lateral_explorer("b747", condition=2, backend="image")
+    try:
+        regions = list(ex.regions.values())
+        _check_toggle(ex, regions, [lp.ax for lp in ex.locus_plots.values()])
+        assert {r.mode for r in regions} == {"dutch roll"}
+        ex.controls["condition"].value = "10"
+        for r in regions:
+            _same_regions(r, "dutch roll", b747.condition(10))
+    finally:
+        ex.close()
+
+
+def test_root_locus_level_regions_follow_the_parameter(b747):
+    ex = widgets.root_locus_explorer("b747", condition=2, parameter="static_margin",
+                                     levels=True, backend="image")
+    try:
+        sp, dr = ex.regions["short period"], ex.regions["dutch roll"]
+        assert sp.visible and not dr.visible and sp.ax is ex.locus_plot.ax
+        ex.controls["parameter"].value = "Cl_beta"
+        assert dr.visible and not sp.visible
+        ex.controls["condition"].value = "5"
+        _same_regions(dr, "dutch roll", b747.condition(5))
+        ex.controls["parameter"].value = "static_margin"
+        _same_regions(sp, "short period", b747.condition(5))
+        ex.controls["levels"].value = False
+        assert not sp.visible and not dr.visible
+    finally:
+        ex.close()
+
+
+@pytest.mark.parametrize("make", [widgets.LongitudinalExplorer, widgets.LateralExplorer,
+                                  widgets.RootLocusExplorer])
+def test_explorers_with_the_checkbox_fit_a_laptop_column(make):
+    # tests/layout_budget.py: figure <= 920 px, every control row <= 934 px
+    from layout_budget import FIGURE_PX, check_fits
+
+    ex = make(backend="image")
+    try:
+        fig_px, widths = check_fits(ex)
+        assert fig_px == pytest.approx(FIGURE_PX)  # 9.2 in, unchanged
+        assert any(ex.controls["levels"] in r.children
+                   for r in ex.widget.children if hasattr(r, "children"))
+    finally:
+        ex.close()
