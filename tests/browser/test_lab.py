@@ -402,6 +402,16 @@ class Explorer:
             out.append((names[0] if names else f"dropdown{i + 1}", view.locator("select")))
         return out
 
+    def checkboxes(self) -> list[tuple[str, object]]:
+        """(name, <input type=checkbox>) for each Checkbox in the box (e.g. 'levels')."""
+        out = []
+        views = self.box.locator(".widget-checkbox")
+        for i in range(views.count()):
+            view = views.nth(i)
+            names = re.findall(r"flightdyn-control-(\S+)", view.get_attribute("class") or "")
+            out.append((names[0] if names else f"checkbox{i + 1}", view.locator("input")))
+        return out
+
     def figures(self):
         figs = self.box.locator(".jupyter-matplotlib-canvas-container")
         if figs.count():
@@ -739,6 +749,27 @@ def _drive_explorer(
                 report.notes.append(f"{label}: '{name}' = {new!r} changed the box, not the figure")
         entry.setdefault("dropdown_ms", {})[name] = None if ms is None else round(ms, 1)
 
+    def toggle(name, box_input) -> None:
+        """Tick a Checkbox and untick it again: each click must change the figure. The
+        'levels' checkbox shades the MIL-F-8785C regions; the status line names the levels."""
+        for _ in range(2):
+            box_input.scroll_into_view_if_needed()
+            clips = ex.clips()
+            before = ex.wait_stable(clips)
+            t0 = time.perf_counter()
+            box_input.click()
+            ms, _ = ex.wait_changed(clips, before, t0)
+            nb.wait_idle(timeout=30, quiet=2)
+            if ms is None:
+                problems.append(f"{label}: clicking '{name}' did not change the figure")
+            entry.setdefault("checkbox_ms", {}).setdefault(name, []).append(
+                None if ms is None else round(ms, 1))
+        if name == "levels":
+            status = ex.box.locator(".flightdyn-status")
+            text = status.inner_text() if status.count() else ""
+            if not re.search(r"\bL[123]\b|beyond L3|no category", text):
+                problems.append(f"{label}: status line {text!r} names no flying-qualities level")
+
     # latency on the first one-handle slider (range sliders often update on release only)
     phase = {"start": time.monotonic()}
     samples, inpage = [], []
@@ -763,6 +794,9 @@ def _drive_explorer(
     for name, select in [] if baseline else ex.dropdowns():
         pick_other(name, select)
     phase["dropdowns"] = time.monotonic()
+    for name, box_input in [] if baseline else ex.checkboxes():
+        toggle(name, box_input)
+    phase["checkboxes"] = time.monotonic()
     t_prev = phase.pop("start")
     for k, v in phase.items():
         entry.setdefault("phase_s", {})[k] = round(v - t_prev, 2)
