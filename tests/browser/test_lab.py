@@ -392,25 +392,23 @@ class Explorer:
             out.append((name, slider))
         return out
 
-    def dropdowns(self) -> list[tuple[str, object]]:
-        """(name, <select>) for each Dropdown in the box."""
+    def _named(self, selector: str, inner: str, kind: str) -> list[tuple[str, object]]:
+        """(control name, the ``inner`` element) for each ``selector`` view in the box."""
         out = []
-        views = self.box.locator(".widget-dropdown")
+        views = self.box.locator(selector)
         for i in range(views.count()):
             view = views.nth(i)
             names = re.findall(r"flightdyn-control-(\S+)", view.get_attribute("class") or "")
-            out.append((names[0] if names else f"dropdown{i + 1}", view.locator("select")))
+            out.append((names[0] if names else f"{kind}{i + 1}", view.locator(inner)))
         return out
+
+    def dropdowns(self) -> list[tuple[str, object]]:
+        """(name, <select>) for each Dropdown in the box."""
+        return self._named(".widget-dropdown", "select", "dropdown")
 
     def checkboxes(self) -> list[tuple[str, object]]:
         """(name, <input type=checkbox>) for each Checkbox in the box (e.g. 'levels')."""
-        out = []
-        views = self.box.locator(".widget-checkbox")
-        for i in range(views.count()):
-            view = views.nth(i)
-            names = re.findall(r"flightdyn-control-(\S+)", view.get_attribute("class") or "")
-            out.append((names[0] if names else f"checkbox{i + 1}", view.locator("input")))
-        return out
+        return self._named(".widget-checkbox", "input", "checkbox")
 
     def figures(self):
         figs = self.box.locator(".jupyter-matplotlib-canvas-container")
