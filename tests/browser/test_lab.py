@@ -768,6 +768,27 @@ def _drive_explorer(
             if not re.search(r"\bL[123]\b|beyond L3|no category", text):
                 problems.append(f"{label}: status line {text!r} names no flying-qualities level")
 
+    def play(view) -> None:
+        """Press an animation's Play button: the figure must keep changing while it plays
+        (two changes, at least 0.3 s apart), then Pause stops it."""
+        buttons = view.locator("button")
+        if buttons.count() < 2:
+            problems.append(f"{label}: Play control without play/pause buttons")
+            return
+        view.scroll_into_view_if_needed()
+        clips = ex.clips()
+        before = ex.wait_stable(clips)
+        t0 = time.perf_counter()
+        buttons.nth(0).click()  # play
+        ms, first = ex.wait_changed(clips, before, t0)
+        time.sleep(0.3)
+        ms2, _ = ex.wait_changed(clips, first, time.perf_counter()) if ms is not None else (None, 0)
+        buttons.nth(1).click()  # pause
+        nb.wait_idle(timeout=30, quiet=2)
+        entry["play_ms"] = [None if v is None else round(v, 1) for v in (ms, ms2)]
+        if ms is None or ms2 is None:
+            problems.append(f"{label}: pressing Play did not keep changing the figure")
+
     # latency on the first one-handle slider (range sliders often update on release only)
     phase = {"start": time.monotonic()}
     samples, inpage = [], []
@@ -795,6 +816,10 @@ def _drive_explorer(
     for name, box_input in [] if baseline else ex.checkboxes():
         toggle(name, box_input)
     phase["checkboxes"] = time.monotonic()
+    plays = ex.box.locator(".flightdyn-play")
+    for i in range(0 if baseline else plays.count()):
+        play(plays.nth(i))
+    phase["play"] = time.monotonic()
     t_prev = phase.pop("start")
     for k, v in phase.items():
         entry.setdefault("phase_s", {})[k] = round(v - t_prev, 2)
