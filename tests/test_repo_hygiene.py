@@ -1,6 +1,7 @@
 """The repository stands alone: no tracked file points outside it.
 
-Someone who clones the repository has neither the folder next to it (``../shared/...``) nor
+Someone who clones the repository has neither the folder next to it (the course's shared
+folder one level up) nor
 the machine it was written on (``/work/...``, ``/root/...``, ``/home/<user>/...``). Cite the
 course notes by title, chapter and equation/table number instead, and write paths relative
 to the repository root.
@@ -26,7 +27,10 @@ MACHINE_PATH = re.compile(
     r"(?<![\w.\-/:])/(?:work|root|home|Users|mnt|srv)/[\w.\-]"
     r"|\b[A-Za-z]:\\(?:Users|home)\\",
 )
-PATTERNS = {"../shared": SHARED, "an absolute path": MACHINE_PATH}
+# the samples below spell the sibling folder in parts, so that this file, which only
+# describes the patterns, is not itself a pointer to that folder
+UP = ".."
+PATTERNS = {"the sibling shared folder": SHARED, "an absolute path": MACHINE_PATH}
 
 
 def tracked_files(root: Path) -> list[Path]:
@@ -64,7 +68,7 @@ def test_no_tracked_file_points_outside_the_repository():
 
 
 @pytest.mark.parametrize("line", [
-    "see ../shared/seeds/notes.txt",
+    f"see {UP}/shared/seeds/notes.txt",
     "tables: shared/seeds/tables-5.3-5.4.md",
     "venv: /work/main/.venv",
     'python = "/root/.pyenv/shims/python3"',
