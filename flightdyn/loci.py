@@ -1125,9 +1125,9 @@ def branch_names(locus) -> tuple[str, ...]:
     """The mode names along a sweep, each once, in the modes' order (short period,
     phugoid, third oscillatory, Dutch roll, roll, spiral, roll-spiral, then any other):
     what a locus legend lists. ``locus`` is a Locus or an array of its mode names."""
-    names = getattr(locus, "mode_names", locus)
-    seen = [n for n in dict.fromkeys(str(n) for n in np.asarray(names, dtype=object).ravel())
-            if n]
+    names = np.asarray(getattr(locus, "mode_names", locus)).astype(str).ravel()
+    unique, first = np.unique(names, return_index=True)
+    seen = [str(n) for n in unique[np.argsort(first)] if n]  # in the order first met
     known = [n for n in _ORDER if n in seen]
     return tuple(known + [n for n in seen if n not in known])
 
@@ -1329,7 +1329,8 @@ def _refine(roots, pa, pb, la, lb, na, nb, depth, forward=True) -> list[Critical
         def f(p):
             return func(_roots_at(roots, p))
 
-        root = refine_root(f, pa, pb)
+        # the bracket's ends are the rows la, lb already known: two evaluations fewer
+        root = refine_root(f, pa, pb, func(la), func(lb))
         if root is not None:
             return [_critical(roots, kind, cols, root, pa, pb, la, lb, na, nb)]
     if depth >= _MAX_DEPTH or abs(pb - pa) <= XTOL:  # unresolved: say so, with the bracket

@@ -56,3 +56,35 @@ def locus_steps():
         return np.array(starts), np.array(colors)
 
     return steps
+
+
+@pytest.fixture(scope="session")
+def arrow_at():
+    """arrow_at(arrow, tail, head): does a FancyArrowPatch run from ``tail`` to ``head``
+    (x, y) [data units]? Its path (``get_path()``, data coordinates) must equal the path
+    of an arrow drawn in the same style on the same axes between those points (the plots
+    draw '-|>' arrows with shrinkA = shrinkB = 0; matplotlib pulls the head back by
+    about half its line width, so no vertex sits exactly at ``head``)."""
+    import numpy as np
+    from matplotlib.patches import FancyArrowPatch
+    from matplotlib.path import Path
+
+    def vertices(arrow):
+        p = arrow.get_path()
+        return p.vertices[p.codes != Path.CLOSEPOLY]  # a CLOSEPOLY vertex is ignored
+
+    def at(arrow, tail, head) -> bool:
+        ref = arrow.axes.add_patch(FancyArrowPatch(
+            tuple(tail), tuple(head), arrowstyle=arrow.get_arrowstyle(),
+            mutation_scale=arrow.get_mutation_scale(), shrinkA=0, shrinkB=0,
+            lw=arrow.get_linewidth()))
+        try:  # both drawn at the figure's dpi (the head's size is in points)
+            fig = arrow.figure
+            fig.canvas.draw()
+            fig.draw_artist(arrow)
+            a, b = vertices(arrow), vertices(ref)
+        finally:
+            ref.remove()
+        return a.shape == b.shape and bool(np.allclose(a, b, rtol=0, atol=1e-9))
+
+    return at

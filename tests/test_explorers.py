@@ -278,7 +278,7 @@ def test_longitudinal_controls(lon_ex, fc2):
         assert f"flightdyn-control-{name}" in _classes(w)
 
 
-def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
+def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2, arrow_at):
     fig = lon_ex.figure
     n_axes = len(fig.axes)
     line = lon_ex.response_plot.short.lines["alpha"]
@@ -299,8 +299,8 @@ def test_longitudinal_artists_hold_the_package_values(lon_ex, fc2):
     ms = fd.modes(scaled)
     ph = phasors.phasor(scaled, ms[0])
     k = ph.states.index("q")
-    assert lon_ex.phasor_plots[0].arrows["q"].xy == pytest.approx(
-        (ph.values[k].real, ph.values[k].imag))
+    assert arrow_at(lon_ex.phasor_plots[0].arrows["q"], (0.0, 0.0),
+                    (ph.values[k].real, ph.values[k].imag))
     assert lon_ex.phasor_plots[1].title.get_text().startswith("phugoid")
     assert lon_ex.mode_table_text != table_before
     assert lon_ex.mode_table_text == fd.format_mode_table(ms)
@@ -368,7 +368,7 @@ def test_lateral_slider_ranges_cover_figs_5_11_and_5_12(lat_ex):
     assert set(lat_ex.controls) == {"Cl_beta", "Cn_beta", "aircraft", "condition", "levels"}
 
 
-def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
+def test_lateral_artists_hold_the_package_values(lat_ex, fc2, arrow_at):
     fig = lat_ex.figure
     cn_locus = lat_ex.locus_plots["Cn_beta"]
     branches = cn_locus.branches
@@ -392,8 +392,8 @@ def test_lateral_artists_hold_the_package_values(lat_ex, fc2):
                                atol=1e-12)
     ph = phasors.phasor(scaled, "dutch roll")
     k = ph.states.index("beta")
-    assert lat_ex.phasor_plot.arrows["beta"].xy == pytest.approx(
-        (ph.values[k].real, ph.values[k].imag))
+    assert arrow_at(lat_ex.phasor_plot.arrows["beta"], (0.0, 0.0),
+                    (ph.values[k].real, ph.values[k].imag))
     assert lat_ex.mode_table_text != table_before
     assert lat_ex.mode_table_text == fd.format_mode_table(fd.modes(scaled))
     assert "C_lβ = -0.400" in lat_ex.status.value

@@ -135,30 +135,34 @@ def test_spring_mass_damper_family_fig_5_3():
         drawn.update((t_hat, velocity[:2]))
 
 
-def test_phasor_arrows_point_at_the_components(lon):
+def test_phasor_arrows_point_at_the_components(lon, arrow_at):
     ms = fd.modes(lon)
     ph = phasors.phasor(lon, ms[0])
     drawn = plotting.plot_phasor(ph, title="short period")
     for s, v in zip(ph.states, ph.values):
-        assert drawn.arrows[s].xy == pytest.approx((v.real, v.imag))
+        if abs(v) >= 0.03:  # drawn
+            assert arrow_at(drawn.arrows[s], (0.0, 0.0), (v.real, v.imag))
     assert drawn.circle.get_xydata()[:, 0].max() == pytest.approx(1.0)
     assert drawn.labels["alpha"].get_text() == r"$\alpha$"
     arrow = drawn.arrows["theta"]
     ph2 = phasors.phasor(lon, ms[1])
     drawn.update(ph2, title="phugoid")
-    # the title changes with the mode's name within a condition: it is blitted too
-    assert drawn.title in drawn.animated and set(drawn.animated) <= set(drawn.artists)
+    # the title changes only with the mode's name: not blitted (a changed axes title is
+    # a full redraw, test_blit_manager_redraws_all_when_a_title_changes)
+    assert drawn.title not in drawn.animated and set(drawn.animated) <= set(drawn.artists)
+    assert drawn.title in drawn.artists
     assert drawn.arrows["theta"] is arrow
     k = ph2.states.index("theta")
-    assert arrow.xy == pytest.approx((ph2.values[k].real, ph2.values[k].imag))
+    assert arrow_at(arrow, (0.0, 0.0), (ph2.values[k].real, ph2.values[k].imag))
     assert drawn.title.get_text() == "phugoid"
     assert drawn.note.get_text() == ""
 
 
-def test_phasor_from_plain_values_is_scaled_to_the_largest():
+def test_phasor_from_plain_values_is_scaled_to_the_largest(arrow_at):
     drawn = plotting.plot_phasor([2.0, 1j, -1.0 - 1.0j, 0.01], states=("beta", "p", "r", "phi"))
-    assert drawn.arrows["beta"].xy == pytest.approx((1.0, 0.0))
-    assert drawn.arrows["p"].xy == pytest.approx((0.0, 0.5))
+    assert arrow_at(drawn.arrows["beta"], (0.0, 0.0), (1.0, 0.0))
+    assert not arrow_at(drawn.arrows["beta"], (0.0, 0.0), (0.98, 0.0))  # it can fail
+    assert arrow_at(drawn.arrows["p"], (0.0, 0.0), (0.0, 0.5))
     # a component too small to see (cf. u/u0 in Fig. 5.5) is named, not drawn
     assert not drawn.arrows["phi"].get_visible()
     assert drawn.note.get_text() == r"too small to see: $\phi$ (0.005)"
@@ -293,6 +297,25 @@ def test_blitting_gives_the_same_pixels_as_a_full_draw(lon):
     assert png[:4] == b"\x89PNG"
     bm.disconnect()
     assert not drawn.lines["q"].get_animated()
+
+
+def test_blit_manager_redraws_all_when_a_title_changes(lon):
+    """A phasor's title (its mode's name) is static text: when it changes, the cached
+    background is stale, so the update must be a full draw, and the pixels then equal a
+    plain full draw of the new title."""
+    ms = fd.modes(lon)
+    drawn = plotting.plot_phasor(phasors.phasor(lon, ms[0]), title="short period")
+    canvas = drawn.figure.canvas
+    bm = plotting.BlitManager(canvas, drawn.animated)
+    assert bm.update() == "full"
+    drawn.update(phasors.phasor(lon, ms[0]).values * 0.9j, title="short period")
+    assert bm.update() == "blit"  # same title: the arrows are blitted
+    drawn.update(phasors.phasor(lon, ms[1]), title="phugoid")
+    assert bm.update() == "full"
+    shown = np.asarray(canvas.buffer_rgba()).copy()
+    bm.disconnect()
+    canvas.draw()
+    np.testing.assert_array_equal(np.asarray(canvas.buffer_rgba()), shown)
 
 
 def test_given_axes_are_used_and_not_owned(lon):

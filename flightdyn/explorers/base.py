@@ -292,11 +292,12 @@ class Explorer(abc.ABC):
         self.last_error = None
         previous, self._state = self._state, state
         self.draw(state, previous)
-        self.mode_table.value = TABLE_STYLE + state.mode_table_html
-        self.status.value = state.status_html
         t2 = time.perf_counter()
         self.redraw(self.needs_full_redraw(state, previous))
         self.timings = {"compute": t1 - t0, "apply": t2 - t1, "draw": time.perf_counter() - t2}
+        # after the frame, whose message then reaches the browser first
+        self.mode_table.value, self.status.value = (TABLE_STYLE + state.mode_table_html,
+                                                    state.status_html)
         self.updates += 1
 
     def redraw(self, full: bool = False) -> str:

@@ -293,8 +293,8 @@ class BlitManager:
     The artists are marked animated, so a full ``canvas.draw()`` leaves them out; after
     every full draw (``draw_event``) the background is cached and the artists drawn on
     top. :meth:`update` then restores the background, draws the artists and blits,
-    unless the view changed (axes limits or positions, figure size) or ``full=True``,
-    in which case it does a full draw. Saving the figure (``savefig``) draws animated
+    unless the view changed (axes limits, positions or titles, figure size) or
+    ``full=True``, in which case it does a full draw. Saving the figure (``savefig``) draws animated
     artists as usual and invalidates the cached background.
 
     Parameters
@@ -340,20 +340,24 @@ class BlitManager:
             a.set_animated(False)
         self._background = None
 
-    def _view_state(self) -> np.ndarray:
-        """Figure size, dpi, and every axes' limits, position and visibility."""
+    def _view_state(self) -> tuple[np.ndarray, tuple]:
+        """Figure size, dpi, and every axes' limits, position and visibility; and the
+        axes' titles (static text that a plot may change, e.g. a phasor's mode name)."""
         fig = self.figure
         state = [*fig.bbox.bounds, fig.dpi, len(fig.axes)]
         for ax in fig.axes:
             state += [*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
                       float(ax.get_visible())]
-        return np.array(state, dtype=float)
+        titles = tuple(ax.get_title(loc) for ax in fig.axes for loc in ("left", "center",
+                                                                         "right"))
+        return np.array(state, dtype=float), titles
 
     def _view_changed(self) -> bool:
-        now = self._view_state()
-        old = self._view
+        if self._view is None:
+            return True
+        (now, titles), (old, old_titles) = self._view_state(), self._view
         # constrained layout moves axes by ~1e-16 between draws: compare with a tolerance
-        return old is None or old.shape != now.shape or not np.allclose(
+        return titles != old_titles or old.shape != now.shape or not np.allclose(
             now, old, rtol=1e-9, atol=1e-9)
 
     def _on_draw(self, event):
