@@ -8,6 +8,17 @@ import numpy as np
 
 from .errors import InputError
 
+AXES = ("longitudinal", "lateral")
+
+
+def check_axis(axis) -> str:
+    """``axis`` if it is 'longitudinal' or 'lateral', else an InputError naming it."""
+    if not isinstance(axis, str) or axis not in AXES:
+        r = " ".join(repr(axis).split())
+        raise InputError("axis: expected 'longitudinal' or 'lateral', got "
+                         + (r if len(r) <= 60 else r[:57] + "..."))
+    return axis
+
 
 def number(value, name: str) -> float:
     """``value`` as a finite float, or InputError naming ``name`` (booleans rejected)."""

@@ -64,7 +64,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ._checks import readonly
+from ._checks import check_axis, readonly
 from .aircraft import DATA_DIR, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import DataError, InputError
 from .loci import PARAMETERS, XTOL, condition_at, refine_root, sweep_samples, sweep_values
@@ -950,7 +950,8 @@ def _limit_text(bounds, d: int, strict: bool = False) -> str:
 
 def flying_qualities(fc: FlightCondition, category: str | None = None,
                      aircraft_class: str | None = None,
-                     criteria: Specification | None = None) -> FlyingQualities:
+                     criteria: Specification | None = None, *,
+                     axis: str | None = None) -> FlyingQualities:
     """MIL-F-8785C Levels of the short period, phugoid, Dutch roll, roll and spiral.
 
     Parameters
@@ -964,6 +965,11 @@ def flying_qualities(fc: FlightCondition, category: str | None = None,
         the 747).
     criteria : Specification, optional
         Default :func:`load_criteria` () (``data/mil_f_8785c.toml``).
+    axis : {'longitudinal', 'lateral'}, optional
+        Rate the modes of one axis only (its plant alone is solved: what a slider of
+        one axis needs); default both. Then ``.modes`` holds that axis' modes, and
+        ``.cap``/``.omega_sp`` (longitudinal) or ``.phi_beta`` (lateral) are nan for
+        the other.
 
     Returns
     -------
@@ -991,8 +997,10 @@ def flying_qualities(fc: FlightCondition, category: str | None = None,
         raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
     spec = check_criteria(criteria)
     cls, cat = _check_class_category(fc, aircraft_class, category, spec)
-    lon_modes = modes(longitudinal(fc))
-    lat_modes = modes(lateral(fc).scaled())
+    if axis is not None:
+        check_axis(axis)
+    lon_modes = modes(longitudinal(fc)) if axis != "lateral" else ()
+    lat_modes = modes(lateral(fc).scaled()) if axis != "longitudinal" else ()
     q, phi_beta, notes = _quantities(fc, lon_modes, lat_modes)
     out = []
     for mode in MODES:

@@ -94,7 +94,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import array, items_of, number, readonly
+from ._checks import array, check_axis, items_of, number, readonly
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
 from .modal import Mode, classify_roots, mode_roots, modes
@@ -114,7 +114,6 @@ __all__ = ["Locus", "CriticalValue", "sweep", "critical_values", "tracked_modes"
 #: Names accepted as ``parameter``: every coefficient except the trim C_L (which is
 #: W cos(Theta0)/(QS) of the condition, not a free coefficient) and the static margin.
 PARAMETERS = tuple(c for c in COEFFICIENTS if c != "CL") + ("static_margin",)
-_AXES = ("longitudinal", "lateral")
 _N = 4  # states of both aircraft plants
 _ENUMERATE_MAX = 6  # up to this many roots the best matching is found among all n!
 _AFFINE_RTOL = 1e-9  # entrywise, relative to the entry's size at the three points
@@ -306,11 +305,6 @@ def _short(x) -> str:
     """repr of an argument for a message, cut to one short line."""
     r = " ".join(repr(x).split())
     return r if len(r) <= 60 else r[:57] + "..."
-
-
-def _check_axis(axis) -> None:
-    if not isinstance(axis, str) or axis not in _AXES:
-        raise InputError(f"axis: expected 'longitudinal' or 'lateral', got {_short(axis)}")
 
 
 def _check_exact(exact) -> bool:
@@ -938,7 +932,7 @@ def sweep(fc: FlightCondition, parameter: str, values, axis: str = "longitudinal
 def _sweep_family(fc, parameter, values, axis, exact, anchor):
     """(family, sweep values, anchor) of a sweep, its arguments checked."""
     _check_fc(fc)
-    _check_axis(axis)
+    check_axis(axis)
     _check_parameter(parameter, axis)
     exact = _check_exact(exact)
     v = sweep_values(values)
@@ -1035,7 +1029,7 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
         In sweep order, from start to stop.
     """
     _check_fc(fc)
-    _check_axis(axis)
+    check_axis(axis)
     _check_parameter(parameter, axis)
     exact = _check_exact(exact)
     values = sweep_samples(bounds, n)

@@ -167,6 +167,31 @@ def test_every_condition_is_rated(ac):
         assert all(isinstance(c, fd.Criterion) for c in fq.criteria)
 
 
+def test_one_axis_rates_that_axis_alone_with_the_same_criteria(ac):
+    """axis='longitudinal'/'lateral' (what a slider of one axis needs): the criteria of
+    that axis' modes equal the full rating's, at every condition and at what-ifs that
+    split or destabilise the modes; the other axis' modes are neither solved nor rated."""
+    what_ifs = [fc for c in ac for fc in (c, c.replace(Cn_beta=-0.05), c.replace(Cl_beta=-0.5))]
+    what_ifs += [c.with_static_margin(-0.05) for c in ac]
+    for fc in what_ifs:
+        full = fd.flying_qualities(fc)
+        for axis, names in (("longitudinal", {"short period", "phugoid"}),
+                            ("lateral", {"dutch roll", "roll", "spiral"})):
+            one = fd.flying_qualities(fc, axis=axis)
+            assert set(one.levels) <= names and set(one.levels) == set(full.levels) & names
+            # repr: a criterion of a split mode holds nan, and nan != nan
+            assert repr(one.criteria) == repr(tuple(c for c in full.criteria
+                                                    if c.mode in names)), fc.label
+            plant = fd.longitudinal(fc) if axis == "longitudinal" else fd.lateral(fc).scaled()
+            assert [m.name for m in one.modes] == [m.name for m in fd.modes(plant)]
+            np.testing.assert_allclose([m.eigenvalue for m in one.modes],
+                                       [m.eigenvalue for m in fd.modes(plant)], rtol=1e-12)
+        lon = fd.flying_qualities(fc, axis="longitudinal")
+        assert lon.cap == full.cap and math.isnan(fd.flying_qualities(fc, axis="lateral").cap)
+    with pytest.raises(fd.InputError, match=r"^axis: expected 'longitudinal' or 'lateral'"):
+        fd.flying_qualities(ac.condition(2), axis="vertical")
+
+
 def test_category_argument_overrides_the_data_file(ac):
     fc = ac.condition(2)  # Category C: zeta_sp 0.625, CAP = 0.8816^2 / 5.146 = 0.151
     assert fd.flying_qualities(fc).criterion("short period", "CAP").level == 2  # < 0.16

@@ -432,14 +432,13 @@ def pick(ms, *names):
     return next((m for name in names for m in ms if m.name == name), None)
 
 
-def mode_levels(fc: FlightCondition, names) -> dict:
-    """MIL-F-8785C levels ``{mode: level}`` of the modes ``names`` at ``fc``
-    (:func:`flightdyn.flying_qualities`, category and class from the data file);
-    ``{}`` when the data file gives no category for the condition."""
+def mode_levels(fc: FlightCondition, axis: str) -> dict:
+    """MIL-F-8785C levels ``{mode: level}`` of the modes of ``axis`` at ``fc``
+    (:func:`flightdyn.flying_qualities` of that axis, category and class from the data
+    file); ``{}`` when the data file gives no category for the condition."""
     if not fc.category:
         return {}
-    lv = flying_qualities(fc).levels
-    return {n: lv[n] for n in names if n in lv}
+    return dict(flying_qualities(fc, axis=axis).levels)
 
 
 def default_condition(ac: Aircraft, preferred) -> str:
