@@ -4,9 +4,10 @@ For each section notebook (``notebooks/0*.ipynb``; the probe notebook in
 ``tests/browser/fixtures/`` when there is none yet, or the paths/globs in the environment
 variable ``FLIGHTDYN_BROWSER_NOTEBOOKS``, comma-separated, relative to the repo):
 
-1. open it in JupyterLab, run Run All Cells' command, wait for the kernel to be idle (the
-   next notebook is opened once the current one's checks are done; with
-   ``FLIGHTDYN_BROWSER_OVERLAP=1``, while its untimed checks run);
+1. open it in JupyterLab, run Run All Cells' command, wait for the kernel to be idle (one
+   Lab page for all notebooks: the next notebook is opened in it once the current one's
+   checks are done, its widget disposed and its kernel shut down; with
+   ``FLIGHTDYN_BROWSER_OVERLAP=1``, in a page of its own while its untimed checks run);
 2. no error output, no unexecuted cell, no widget that failed to render, no page error,
    no console error;
 3. no control changed in the kernel by the front end after Run All (beyond float noise):
@@ -237,7 +238,7 @@ JS_FRAMES = """(box, arm) => {
   return {n: st.n, last: st.last, now: performance.now(), hooked, key: st.key,
           keyFrame: st.keyFrame, up: st.up, kernel: k ? k.status : 'none'};
 }"""
-QUIET_MS = 250.0  # no frame for this long (and the kernel idle): the figure is stable
+QUIET_MS = 150.0  # no frame for this long (and the kernel idle): the figure is stable
 SETTLE_QUIET_MS = 300.0  # after a drag: settled = no frame for this long, kernel idle
 
 
@@ -277,6 +278,8 @@ JS_KERNEL_EXPR = """async (expr) => {
 # this one meanwhile.
 JS_AUTORUN = """(path, expr, kernelExpr) => {
   if (window.top !== window) return;
+  // loaded_ms: from the page's start (a fresh page) or from this call (a reused page)
+  const t0 = document.readyState === 'complete' ? performance.now() : 0;
   const run = window.__flightdynRun = {started: false, loaded_ms: null};
   const tick = () => {
     const app = window.jupyterapp;
@@ -285,7 +288,7 @@ JS_AUTORUN = """(path, expr, kernelExpr) => {
       w.sessionContext.session;
     if (!s || !s.kernel || s.kernel.status !== 'idle' || !app.commands.hasCommand(
         'notebook:run-all-cells')) { setTimeout(tick, 100); return; }
-    run.loaded_ms = performance.now();
+    run.loaded_ms = performance.now() - t0;
     app.shell.activateById('filebrowser');
     app.shell.expandLeft();
     run.done = app.commands.execute('notebook:run-all-cells')
@@ -294,6 +297,20 @@ JS_AUTORUN = """(path, expr, kernelExpr) => {
     run.started = true;
   };
   tick();
+}"""
+
+
+# Open a notebook in the Lab page that is already up (the document manager's command),
+# and dispose of its widget when done: public JupyterLab/Lumino API (docmanager:open,
+# DocumentModel.dirty, Widget.dispose); the kernel is then shut down through the REST API.
+JS_OPEN = """async (path) => {
+  await window.jupyterapp.commands.execute('docmanager:open', {path, factory: 'Notebook'});
+}"""
+JS_CLOSE = """(path) => {
+  const app = window.jupyterapp;
+  for (const w of [...app.shell.widgets('main')]) {
+    if (w.context && w.context.path === path) { w.context.model.dirty = false; w.dispose(); }
+  }
 }"""
 
 
@@ -998,27 +1015,51 @@ def _next(request) -> Path | None:
 
 
 class Opened:
-    """A notebook opened in a page of its own, Run All clicked (the kernel runs the cells
-    while the test goes on with the notebook before it)."""
+    """A notebook opened in Lab, Run All clicked (the kernel runs the cells while the test
+    goes on). One Lab page serves every notebook in turn (loading JupyterLab took about
+    3 s a notebook): the notebook is opened with the document manager's command and,
+    when done, its widget disposed and its kernel shut down before the next one opens.
+    With OVERLAP each notebook gets a page of its own (two notebooks at once)."""
+
+    shared = None  # (page, console, page errors): the page every notebook reuses
 
     def __init__(self, notebook: Path, lab, lab_root: Path, browser_context):
         self.notebook = notebook
         self.lab_path = _lab_path(notebook, lab_root)
-        self.page = browser_context.new_page()
-        self.page_errors: list[str] = []
-        self.console: list[str] = []
-        self.page.on("pageerror", lambda e: self.page_errors.append(str(e)))
-        self.page.on("console", lambda m: self.console.append(f"{m.type}: {m.text}"))
-        self.nb = Page(self.page, self.lab_path)
         self.t = {"start": time.monotonic()}
         self.error: Exception | None = None
-        script = (f"({JS_AUTORUN})({json.dumps(self.lab_path)}, {json.dumps(KERNEL_CONTROLS)},"
-                  f" {JS_KERNEL_EXPR})")
+        autorun = (f"({JS_AUTORUN})({json.dumps(self.lab_path)}, "
+                   f"{json.dumps(KERNEL_CONTROLS)}, {JS_KERNEL_EXPR})")
+        fresh = OVERLAP or Opened.shared is None or Opened.shared[0].is_closed()
+        if fresh:
+            page = browser_context.new_page()
+            console, errors = [], []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.on("console", lambda m: console.append(f"{m.type}: {m.text}"))
+            if not OVERLAP:
+                Opened.shared = (page, console, errors)
+        else:
+            page, console, errors = Opened.shared
+        self.page, self._console, self._errors = page, console, errors
+        self._from = (len(console), len(errors))  # this notebook's share of the logs
+        self.nb = Page(self.page, self.lab_path)
         try:
-            self.page.add_init_script(script)
-            self.page.goto(lab.url(self.lab_path), wait_until="commit")
+            if fresh:
+                self.page.add_init_script(autorun)
+                self.page.goto(lab.url(self.lab_path), wait_until="commit")
+            else:
+                self.page.evaluate(JS_OPEN, self.lab_path)
+                self.page.evaluate(f"() => {autorun}")
         except Exception as exc:  # noqa: BLE001 - raised by the notebook's own test
             self.error = exc
+
+    @property
+    def console(self) -> list[str]:
+        return self._console[self._from[0]:]
+
+    @property
+    def page_errors(self) -> list[str]:
+        return self._errors[self._from[1]:]
 
     def kernel_id(self) -> str | None:
         try:
@@ -1028,6 +1069,17 @@ class Opened:
                 " s.kernel.id : null; }")
         except Exception:  # noqa: BLE001 - the page may be gone
             return None
+
+    def close(self, failed: bool) -> None:
+        """Dispose of the notebook's widget (unsaved: Run All changed its outputs), or
+        close the page if it has one of its own or the notebook failed."""
+        if OVERLAP or failed or self.page is not (Opened.shared or (None,))[0]:
+            self.page.close()
+            return
+        try:
+            self.page.evaluate(JS_CLOSE, self.lab_path)
+        except Exception:  # noqa: BLE001 - a fresh page for the next notebook then
+            self.page.close()
 
 
 _OPENED: dict[Path, Opened] = {}
@@ -1056,6 +1108,7 @@ def _run_notebook(notebook, lab, lab_root, browser_context, report, following=No
     opened = _OPENED.pop(notebook, None) or Opened(notebook, lab, lab_root, browser_context)
     page, nb, t = opened.page, opened.nb, opened.t
     problems: list[str] = []
+    failed = True  # until the checks ran to their end (an exception: a fresh page next)
     try:
         if opened.error is not None:
             raise opened.error
@@ -1144,13 +1197,14 @@ def _run_notebook(notebook, lab, lab_root, browser_context, report, following=No
             problems.append(STATE_HINT)
         if any("not drawn" in p for p in problems) and any("broken" in c for c in bad_console):
             problems.append(IPYMPL_HINT)
+        failed = False
     except Exception:
         page.screenshot(path=out_dir / f"{stem}-failure.png")
         raise
     finally:
         (out_dir / f"{stem}-console.txt").write_text("\n".join(opened.console) + "\n")
         kernel = opened.kernel_id()
-        page.close()
+        opened.close(failed)
         try:
             lab.shutdown_kernel(kernel)
         except Exception as exc:  # noqa: BLE001 - teardown stops the server anyway
