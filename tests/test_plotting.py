@@ -275,6 +275,29 @@ def test_roots_plot_rescales_in_steps():
     assert drawn.label.get_text() == "overdamped"
 
 
+def test_sticky_ylim_keeps_grows_with_headroom_and_shrinks():
+    """Response y-limits change as rarely as readability allows (each change is a full
+    redraw of an explorer): kept while the data fit and fill 40 %; outgrown, enlarged by
+    the headroom (the next few steps of growth fit); shrunk below 40 %, refitted."""
+    from flightdyn.plotting.base import STICKY_HEADROOM, readable_ylim, sticky_ylim
+
+    def lim(v, cap=None):
+        return readable_ylim(np.asarray(v, dtype=float), cap)[0]
+
+    cur = lim([-0.8, 1.0])
+    assert sticky_ylim(cur, lim([-0.7, 0.9]), [-0.7, 0.9], None) == cur  # fits: kept
+    grown = sticky_ylim(cur, lim([-0.8, 1.4]), [-0.8, 1.4], None)
+    assert grown[1] >= STICKY_HEADROOM * 1.4 and grown[0] <= -STICKY_HEADROOM * 0.8
+    # growth by less than the headroom then keeps the limits (a blit)
+    assert sticky_ylim(grown, lim([-0.8, 1.6]), [-0.8, 1.6], None) == grown
+    # shrunk to a tenth: refitted
+    assert sticky_ylim(grown, lim([-0.08, 0.1]), [-0.08, 0.1], None) == lim([-0.08, 0.1])
+    # an unstable response's cap bounds the growth: data beyond it give the same limits
+    capped = sticky_ylim(cur, lim([-0.8, 5.0], 3.0), [-0.8, 5.0], 3.0)
+    assert capped == sticky_ylim(cur, lim([-0.8, 50.0], 3.0), [-0.8, 50.0], 3.0)
+    assert capped[1] < 5.0
+
+
 def test_blitting_gives_the_same_pixels_as_a_full_draw(lon):
     t, x = _t_x(lon, n=101)
     drawn = plotting.plot_response(t, x, states=lon.states, units=lon.state_units)

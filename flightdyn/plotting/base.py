@@ -210,8 +210,20 @@ def readable_ylim(values: np.ndarray, cap: float | None) -> tuple[tuple[float, f
     return (bottom, top), clipped
 
 
+#: When the data outgrow the y-limits, the new limits hold this much more
+#: (:func:`sticky_ylim`): a slider that keeps enlarging the response then blits for a
+#: while instead of rescaling (a full redraw) at every step.
+STICKY_HEADROOM = 1.25
+
+
 def sticky_ylim(current, wanted, values, cap):
-    """The current limits if the data still fit in them and fill 40 % of them."""
+    """Y-limits for new data that change as rarely as readability allows.
+
+    The ``current`` limits are kept while the data fit in them and the ``wanted`` ones
+    (:func:`readable_ylim` of the data) span at least 40 % of them. Data that no longer
+    fit get :func:`readable_ylim` of the data enlarged by :data:`STICKY_HEADROOM`
+    (within +-``cap``); data that shrank get ``wanted``.
+    """
     lo, hi = map(float, current)
     w_lo, w_hi = wanted
     v = np.asarray(values, dtype=float)
@@ -224,6 +236,8 @@ def sticky_ylim(current, wanted, values, cap):
     fits = lo <= v_lo and v_hi <= hi
     if fits and (w_hi - w_lo) >= 0.4 * (hi - lo):
         return lo, hi
+    if not fits:  # outgrown: room for more of the same growth
+        return readable_ylim(np.array([v_lo, v_hi]) * STICKY_HEADROOM, cap)[0]
     return wanted
 
 

@@ -142,6 +142,10 @@ def _latency_text(e: dict, base_in: float | None, base: float | None) -> str:
     if med is not None:
         ratio = f", ratio {med / base:.2f}" if base else ""
         parts.append(f"pixels {med:.0f} ms{ratio}")
+    other = e.get("other_inpage_ms") or {}
+    if other:  # the explorer's other sliders, one press each
+        parts.append("other sliders in-page: " + ", ".join(
+            f"{n} {v:.0f} ms" for n, v in other.items()))
     return "; ".join(parts)
 
 

@@ -677,13 +677,15 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
     if UPDATE_SCREENSHOTS and entry["notebook"] not in (_slug(PROBE), _slug(BASELINE)):
         _save_doc_screenshot(before_png, SCREENSHOTS / f"{stem}-explorer{ex.index}.png")
 
-    def key_move(name, slider, watch: bool = False, presses: int = 1) -> float | None:
+    def key_move(name, slider, watch: bool = False, presses: int = 1,
+                 record: list | None = None) -> float | None:
         """ArrowRight (ArrowLeft at the top end) on the focused handle; ms to new pixels.
 
         A latency move (``watch``) is one press that must change the figure within
         PIXEL_TIMEOUT_S; the page then also times keydown -> first frame with changed
-        canvas pixels (no screenshot overhead). A plain move may take up to ``presses``
-        presses (one step of a wide slider can be less than a pixel).
+        canvas pixels (no screenshot overhead), into ``record`` (default: the latency
+        samples). A plain move may take up to ``presses`` presses (one step of a wide
+        slider can be less than a pixel).
         """
         readout = slider.locator(".widget-readout")
         handle = slider.locator(".noUi-handle").first
@@ -722,7 +724,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         if watch:
             f = ex.frames()
             if f["key"] is not None and f["keyFrame"] is not None:
-                inpage.append(f["keyFrame"] - f["key"])
+                (inpage if record is None else record).append(f["keyFrame"] - f["key"])
             else:
                 report.notes.append(f"{label}: no frame counted in the page after a key press")
         nb.wait_idle(timeout=30, quiet=2)
@@ -943,8 +945,11 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
     ex.show()
     phase["paused"] = time.monotonic()
     for name, slider in [] if baseline else controls:
-        if name != lat_name:
-            key_move(name, slider, presses=5)
+        if name != lat_name:  # timed in the page too (one press: reported, not a median)
+            got: list[float] = []
+            key_move(name, slider, watch=True, presses=5, record=got)
+            if got:
+                entry.setdefault("other_inpage_ms", {})[name] = round(got[-1], 1)
     phase["keys"] = time.monotonic()
     for name, slider in [] if baseline else controls:
         type_value(name, slider)
