@@ -144,8 +144,8 @@ class Explorer(abc.ABC):
     ``update(result)``); optionally ``linked(name, value) -> {control: (options,
     value)}`` (resets) and :attr:`redraw_when`.
 
-    A control change runs :meth:`update` (under a lock; in the kernel once the queued
-    messages are handled, so a drag costs one update): compute, draw, blit. What is
+    A control change runs :meth:`update` (under a lock; in the kernel right after its
+    message, so the controls one cell sets cost one update): compute, draw, blit. What is
     redrawn is decided here, once (:meth:`needs_full_redraw`): everything when a field of
     :attr:`redraw_when` changed between the two states (or BlitManager finds that axes
     limits moved), else the plots' ``animated`` artists. Reading ``state``/``summary()``
@@ -240,9 +240,9 @@ class Explorer(abc.ABC):
         return self.linked(name, value)
 
     def _on_change(self, change) -> None:
-        """Reset linked controls now; update now, or in a running event loop (the kernel)
-        once the queued messages are handled (the ipywidgets docs' debouncing recipe,
-        no delay): a drag queues a value per mouse step, only the latest is computed."""
+        """Reset linked controls; update now, or after this message in the kernel's loop
+        (one update for what a cell sets; a browser drag sends a value per update: see
+        docs/DEVELOPING.md, "Slider messages")."""
         if self._quiet:
             return
         name = next(n for n, w in self.controls.items() if w is change["owner"])

@@ -4,9 +4,10 @@ For each section notebook (``notebooks/0*.ipynb``; the probe notebook in
 ``tests/browser/fixtures/`` when there is none yet, or the paths/globs in the environment
 variable ``FLIGHTDYN_BROWSER_NOTEBOOKS``, comma-separated, relative to the repo):
 
-1. open it in JupyterLab, run Run All Cells' command, wait for the kernel to be idle (one
-   Lab page for all notebooks: the next notebook is opened in it once the current one's
-   checks are done, its widget disposed and its kernel shut down; with
+1. open it in JupyterLab, run Run All Cells' command, wait for the kernel to be idle (on
+   JupyterLab >= 4.7 one Lab page for all notebooks, :func:`_reusable`: the next notebook
+   is opened in it once the current one's checks are done, its widget disposed and its
+   kernel shut down; else a page each; with
    ``FLIGHTDYN_BROWSER_OVERLAP=1``, in a page of its own while its untimed checks run);
 2. no error output, no unexecuted cell, no widget that failed to render, no page error,
    no console error;
@@ -126,22 +127,33 @@ JS_CELLS = """() => {
   return out;
 }"""
 
+# (within the current notebook: the page has held the notebooks before it)
 JS_DOM_ERRORS = """() => {
-  const stderr = [...document.querySelectorAll(
+  const w = window.jupyterapp.shell.currentWidget, root = (w && w.node) || document;
+  const stderr = [...root.querySelectorAll(
       '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')]
     .map(e => e.innerText).filter(t => t.includes('Traceback'));
-  const widgetErrors = [...document.querySelectorAll('.jupyter-widgets-error-widget')]
+  const widgetErrors = [...root.querySelectorAll('.jupyter-widgets-error-widget')]
     .map(e => e.innerText.slice(0, 500));
-  const views = [...document.querySelectorAll(
+  const views = [...root.querySelectorAll(
       '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.widget-view+json"]')];
   const unrendered = views.filter(v => !v.querySelector('.jupyter-widgets, .lm-Widget')).length;
   return {stderr, widgetErrors, views: views.length, unrendered};
 }"""
 
 # Tag every cell node with its index (the nodes of JupyterLab 4.4's windowed notebook stay
-# the same objects while detached) and list the cells holding boxes matching ``sel``.
+# the same objects while detached) and list the cells holding boxes matching ``sel``. The
+# tags of a notebook this page showed before are removed, and the current notebook's node
+# is tagged too: the locators look inside it only (JupyterLab 4.4 left a disposed
+# notebook's explorer in the page, hidden, where the same cell index found it).
 JS_MARK_CELLS = """(sel) => {
-  const nb = window.jupyterapp.shell.currentWidget.content, out = [];
+  for (const e of document.querySelectorAll('[data-flightdyn-cell], [data-flightdyn-current]')) {
+    delete e.dataset.flightdynCell;
+    delete e.dataset.flightdynCurrent;
+  }
+  const current = window.jupyterapp.shell.currentWidget, out = [];
+  current.node.dataset.flightdynCurrent = '1';
+  const nb = current.content;
   nb.widgets.forEach((w, i) => {
     w.node.dataset.flightdynCell = String(i);
     const n = w.node.querySelectorAll(sel).length;
@@ -1035,7 +1047,8 @@ class Opened:
         self.error: Exception | None = None
         autorun = (f"({JS_AUTORUN})({json.dumps(self.lab_path)}, "
                    f"{json.dumps(KERNEL_CONTROLS)}, {JS_KERNEL_EXPR})")
-        fresh = OVERLAP or Opened.shared is None or Opened.shared[0].is_closed()
+        fresh = (OVERLAP or Opened.shared is None or Opened.shared[0].is_closed()
+                 or not _reusable(Opened.shared[0]))
         if fresh:
             page = browser_context.new_page()
             console, errors = [], []
@@ -1077,14 +1090,30 @@ class Opened:
 
     def close(self, failed: bool) -> None:
         """Dispose of the notebook's widget (unsaved: Run All changed its outputs), or
-        close the page if it has one of its own or the notebook failed."""
-        if OVERLAP or failed or self.page is not (Opened.shared or (None,))[0]:
+        close the page if it has one of its own, the notebook failed or the page is not
+        reused (:func:`_reusable`)."""
+        if (OVERLAP or failed or self.page is not (Opened.shared or (None,))[0]
+                or not _reusable(self.page)):
             self.page.close()
             return
         try:
             self.page.evaluate(JS_CLOSE, self.lab_path)
         except Exception:  # noqa: BLE001 - a fresh page for the next notebook then
             self.page.close()
+
+
+def _reusable(page) -> bool:
+    """Does this Lab reuse its page for the next notebook? JupyterLab >= 4.7 does (the
+    newest stack). On 4.4 (the oldest) each notebook gets a fresh page: in a reused page
+    the next notebook's explorer cell was found holding the previous notebook's mode
+    animation explorer, hidden (twice in two full runs, cause not found), which a fresh
+    page never showed. The version is the app's public ``JupyterFrontEnd.version``."""
+    try:
+        version = page.evaluate("() => window.jupyterapp && window.jupyterapp.version")
+        major, minor = (int(x) for x in str(version).split(".")[:2])
+    except Exception:  # noqa: BLE001 - no app or an unknown version: a fresh page
+        return False
+    return (major, minor) >= (4, 7)
 
 
 _OPENED: dict[Path, Opened] = {}
@@ -1164,7 +1193,8 @@ def _run_notebook(notebook, lab, lab_root, browser_context, report, following=No
                 problems.append(f"budget of {BUDGET_S:.0f} s used up at explorer {i + 1}")
                 break
             cell, k = where[i]
-            box = page.locator(f'[data-flightdyn-cell="{cell}"] {selector}').nth(k)
+            box = page.locator(f'[data-flightdyn-current="1"] [data-flightdyn-cell="{cell}"] '
+                               f'{selector}').nth(k)
             driver = _drive_explorer(
                 nb, Explorer(page, box, i + 1, cell), stem, out_dir, report, baseline
             )
