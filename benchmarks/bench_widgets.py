@@ -9,11 +9,13 @@ interleaved so that machine load hits all of them alike:
 * compute: ``Explorer.compute(params)`` alone (flightdyn's physics for the new value);
 * update (draw): compute + put the data in the same artists + ``figure.canvas.draw()``;
 * update (blit): compute + artists + restore the cached background and
-  ``draw_artist`` the changing artists (what the explorers do on a slider move);
+  ``draw_artist`` the changing artists (what the explorers do on a slider move), + the
+  PNG the Image widget is sent (``Explorer.redraw``);
 * rebuild: compute + a new Figure with every plot built from scratch +
-  ``canvas.draw()`` (the naive baseline, e.g. ``interact`` with ``plt.subplots``);
-* png: encoding the Agg buffer for the Image widget (the fallback's extra cost; an
-  ipympl canvas sends a diff image instead).
+  ``canvas.draw()`` + its PNG (the naive baseline, e.g. ``interact`` with
+  ``plt.subplots``, whose inline figure is sent as a PNG too: both sides pay one);
+* png: encoding the Agg buffer alone (the fallback's extra cost; an ipympl canvas sends
+  a diff image instead).
 
 It prints the medians and the ratios rebuild / update. Goals: compute <= 5 ms, update
 (blit) >= 10x faster than a rebuild. It checks that the blitted pixels equal a full draw
@@ -145,7 +147,7 @@ def bench(label, make, control, values, rounds):
         times["png"].append(time.perf_counter() - t0)
 
         t0 = time.perf_counter()
-        _rebuild(ex, ex.compute(p))
+        plotting.canvas_png(_rebuild(ex, ex.compute(p)).canvas)
         times["rebuild"].append(time.perf_counter() - t0)
     med = {key: statistics.median(val) for key, val in times.items()}
     ex.close()
