@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import array, number, readonly
+from ._checks import array, items_of, number, readonly
 from .approximations import short_period_approximation
 from .derivatives import as_derivatives
 from .errors import InputError
@@ -724,7 +724,8 @@ def gain_for_damping(plant: StateSpace, bounds, mode: str = "dutch roll",
 
 def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
                        output: str = "r", input: str = "delta_r",
-                       washout: float | None = None, aircraft_class: str = "III") -> dict:
+                       washout: float | None = None, aircraft_class: str = "III", *,
+                       modes=None) -> dict:
     """MIL-F-8785C Levels of the lateral modes of a closed loop (:func:`feedback`).
 
     The modes of :func:`closed_loop_modes` rated with :func:`flightdyn.rate_mode`:
@@ -741,6 +742,10 @@ def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
     category : {'A', 'B', 'C'}
         Flight-phase category (the 747's cruise conditions 5-10 are B).
     aircraft_class : str
+    modes : sequence of Mode, optional
+        This loop's :func:`closed_loop_modes` if already computed (an explorer has
+        them): the roots are then not tracked along the gains again. Checked against
+        the closed loop's eigenvalues (InputError if they are another loop's).
 
     Returns
     -------
@@ -758,7 +763,10 @@ def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
     sys = _plant(plant)
     if "phi" not in sys.states:
         raise InputError("plant: closed_loop_levels needs a lateral plant (states with phi)")
-    ms = closed_loop_modes(sys, gain, output, input, washout)
+    if modes is None:
+        ms = closed_loop_modes(sys, gain, output, input, washout)
+    else:
+        ms = _modes_of_loop(modes, sys, gain, output, input, washout)
     kb, fb = state_conversion(sys.states, "beta", sys.u0)
     kp = sys.states.index("phi")
     out = {}
@@ -782,6 +790,19 @@ def closed_loop_levels(plant: StateSpace, gain: float, category: str = "B",
             for name in ("roll", "spiral"):
                 out.setdefault(name, dict(rated))
     return out
+
+
+def _modes_of_loop(modes, sys, gain, output, input, washout) -> tuple[Mode, ...]:
+    """``modes`` if they are the closed loop's (their roots its eigenvalues), else an
+    InputError naming the argument."""
+    ms = items_of(modes, Mode, "modes", "Mode values (closed_loop_modes(...))")
+    _, A0, dA = _loop(sys, output, input, washout)
+    want = np.sort_complex(np.linalg.eigvals(A0 + number(gain, "gain") * dA))
+    got = np.sort_complex(mode_roots(ms)[0])
+    if got.shape != want.shape or not np.allclose(got, want, rtol=1e-8, atol=1e-12):
+        raise InputError("modes: not the modes of this closed loop (give "
+                         "closed_loop_modes(plant, gain, output, input, washout))")
+    return ms
 
 
 def gain_for_level(plant: StateSpace, bounds, mode: str = "dutch roll", level: int = 1,

@@ -492,6 +492,28 @@ def test_gain_for_level_condition_9(b747):
     assert level(K) == 1 and level(0.999 * K) > 1
 
 
+def test_closed_loop_levels_with_the_modes_given_are_the_same(b747):
+    """modes= (what the yaw-damper explorer passes, so the roots are tracked once): the
+    same levels as tracking them again, at gains across the slider's range, with and
+    without washout, at every cruise condition; another loop's modes are refused."""
+    for number in (5, 7, 9, 10):
+        plant = fd.lateral(b747.condition(number)).scaled()
+        for tau in (None, 1.0, 3.0):
+            for K in (0.0, -0.3, -0.7, -1.5, -3.0):
+                ms = fd.closed_loop_modes(plant, K, washout=tau)
+                assert fd.closed_loop_levels(plant, K, "B", washout=tau, modes=ms) == \
+                    fd.closed_loop_levels(plant, K, "B", washout=tau), (number, tau, K)
+    plant = fd.lateral(b747.condition(9)).scaled()
+    other = fd.closed_loop_modes(plant, -0.5, washout=3.0)
+    with pytest.raises(InputError, match=r"^modes: not the modes of this closed loop"):
+        fd.closed_loop_levels(plant, -0.7, "B", washout=3.0, modes=other)
+    with pytest.raises(InputError, match=r"^modes: not the modes of this closed loop"):
+        fd.closed_loop_levels(plant, -0.7, "B", washout=None,
+                              modes=fd.closed_loop_modes(plant, -0.7, washout=3.0))
+    with pytest.raises(InputError, match=r"^modes\[0\]: expected Mode values"):
+        fd.closed_loop_levels(plant, -0.7, "B", modes=[1.0, 2.0])
+
+
 def test_closed_loop_levels_coupled_roll_spiral_by_3_3_1_4(b747):
     """Condition 9, K = -1.2 s without washout: numpy finds two complex pairs (the Dutch
     roll -0.3106 +/- 0.8036i and a coupled roll-spiral oscillation -0.3115 +/- 0.0380i).

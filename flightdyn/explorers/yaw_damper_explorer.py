@@ -133,7 +133,8 @@ class YawDamperExplorer(AircraftExplorer):
         # the airplane's own class (the plant does not carry it; Class III if the file
         # gives none)
         levels = control.closed_loop_levels(plant, K, category, washout=tau,
-                                            aircraft_class=p.fc.aircraft_class or "III")
+                                            aircraft_class=p.fc.aircraft_class or "III",
+                                            modes=ms)
         closed = control.feedback(plant, "r", "delta_r", K, tau)
         res = control.doublet_response(closed, "delta_r", _T_DOUBLET, **_DOUBLET)
         roots, names = mode_roots(ms)
