@@ -11,12 +11,16 @@ from .errors import InputError
 AXES = ("longitudinal", "lateral")
 
 
+def short_repr(x) -> str:
+    """repr of an argument for a message, cut to one short line."""
+    r = " ".join(repr(x).split())
+    return r if len(r) <= 60 else r[:57] + "..."
+
+
 def check_axis(axis) -> str:
     """``axis`` if it is 'longitudinal' or 'lateral', else an InputError naming it."""
     if not isinstance(axis, str) or axis not in AXES:
-        r = " ".join(repr(axis).split())
-        raise InputError("axis: expected 'longitudinal' or 'lateral', got "
-                         + (r if len(r) <= 60 else r[:57] + "..."))
+        raise InputError(f"axis: expected 'longitudinal' or 'lateral', got {short_repr(axis)}")
     return axis
 
 

@@ -95,6 +95,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._checks import array, check_axis, items_of, number, readonly
+from ._checks import short_repr as _short
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
 from .modal import Mode, classify_roots, mode_roots, modes
@@ -299,12 +300,6 @@ def _check_name(parameter) -> None:
         return
     _check_parameter(parameter, "lateral" if isinstance(parameter, str)
                      and parameter in LATERAL_COEFFICIENTS else "longitudinal")
-
-
-def _short(x) -> str:
-    """repr of an argument for a message, cut to one short line."""
-    r = " ".join(repr(x).split())
-    return r if len(r) <= 60 else r[:57] + "..."
 
 
 def _check_exact(exact) -> bool:

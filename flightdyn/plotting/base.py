@@ -308,8 +308,8 @@ class BlitManager:
     every full draw (``draw_event``) the background is cached and the artists drawn on
     top. :meth:`update` then restores the background, draws the artists and blits,
     unless the view changed (axes limits, positions or titles, figure size) or
-    ``full=True``, in which case it does a full draw. Saving the figure (``savefig``) draws animated
-    artists as usual and invalidates the cached background.
+    ``full=True``, in which case it does a full draw. Saving the figure (``savefig``)
+    draws animated artists as usual and invalidates the cached background.
 
     Parameters
     ----------
