@@ -170,6 +170,16 @@ JS_SCROLL_TO_CELL = """async (i) => {
   else nb.widgets[i].node.scrollIntoView();
 }"""
 
+# Resolves once the page has laid out and painted what the last step changed (a scroll,
+# a viewport resize: Lumino handles resize and update requests in the next animation
+# frame, the windowed notebook renders the cells now in view in the one after): three
+# animation frames, instead of a fixed wait.
+JS_LAID_OUT = """() => new Promise(done => {
+  let n = 3;
+  const next = () => (--n ? requestAnimationFrame(next) : done(true));
+  requestAnimationFrame(next);
+})"""
+
 # min/max/step/value of a slider, from its noUiSlider instance (aria values are rounded)
 JS_SLIDER = """(el) => {
   const t = el.querySelector('.noUi-target');
@@ -460,7 +470,7 @@ class Explorer:
         """Scroll the explorer's cell into view (the notebook's API), then the box."""
         if self.cell is not None:
             self.page.evaluate(JS_SCROLL_TO_CELL, self.cell)
-            self.page.wait_for_timeout(150)
+            self.page.evaluate(JS_LAID_OUT)
         self.box.scroll_into_view_if_needed()
 
     def controls(self) -> list[tuple[str, object]]:
@@ -517,7 +527,7 @@ class Explorer:
             self.page.set_viewport_size(
                 {"width": vp["width"] + grow_w, "height": vp["height"] + grow_h}
             )
-            self.page.wait_for_timeout(300)  # Lab relayouts
+            self.page.evaluate(JS_LAID_OUT)  # Lab relayouts
         try:
             self.show()
             r = self.box.evaluate(JS_BOX_NEED)
@@ -526,7 +536,7 @@ class Explorer:
         finally:
             if grow_w or grow_h:
                 self.page.set_viewport_size(vp)
-                self.page.wait_for_timeout(300)
+                self.page.evaluate(JS_LAID_OUT)
 
     def clips(self) -> list[dict]:
         """Page-coordinate clips of the explorer's figures, scrolled into view."""
@@ -647,6 +657,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
     ``report.baseline``; its width is reported, not checked.
     """
     page, problems = nb.page, []
+    phase = {"start": time.monotonic()}
     controls = ex.controls()
     label = f"{stem} explorer {ex.index}"
     entry = {"notebook": stem, "index": ex.index, "controls": [n for n, _ in controls]}
@@ -936,7 +947,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
             problems.append(f"{label}: pressing Play did not keep changing the figure")
 
     # latency on the first one-handle slider (range sliders often update on release only)
-    phase = {"start": time.monotonic()}
+    phase["setup"] = time.monotonic()  # figure drawn, fit, the "before" screenshot
     samples, inpage = [], []
     single = [c for c in controls if (c[1].evaluate(JS_SLIDER) or {}).get("handles") == 1]
     lat_name, lat_slider = (single or controls)[0]
@@ -981,13 +992,6 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
     for i in range(0 if baseline else plays.count()):
         play(plays.nth(i))
     phase["play"] = time.monotonic()
-    t_prev = phase.pop("start")
-    for k, v in phase.items():
-        if k != "paused":  # the other explorers' timed parts, the next notebook's start
-            entry.setdefault("phase_s", {})[k] = round(v - t_prev, 2)
-            report.add_time(k, v - t_prev)
-        t_prev = v
-
     # a hang guard for the explorers (the baseline is the reference: reported only)
     if not baseline and entry["latency_ms"] is not None and entry["latency_ms"] > LATENCY_FAIL_MS:
         problems.append(
@@ -995,6 +999,13 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         )
     ex.show()
     ex.whole(out_dir / f"{stem}-explorer{ex.index}-after.png")
+    phase["after"] = time.monotonic()  # the "after" screenshot
+    t_prev = phase.pop("start")
+    for k, v in phase.items():
+        if k != "paused":  # the other explorers' timed parts, the next notebook's start
+            entry.setdefault("phase_s", {})[k] = round(v - t_prev, 2)
+            report.add_time(k, v - t_prev)
+        t_prev = v
     return problems
 
 
