@@ -194,8 +194,9 @@ def test_smd_controls_css_and_display(smd):
         assert f"flightdyn-control-{name}" in _classes(w)
     assert (_values(smd.controls["zeta"])[0], _values(smd.controls["zeta"])[-1]) == (0.0, 3.0)
     assert (_values(smd.controls["wn"])[0], _values(smd.controls["wn"])[-1]) == (0.1, 5.0)
-    bundle = smd._repr_mimebundle_()
-    assert "application/vnd.jupyter.widget-view+json" in bundle
+    bundle = smd._repr_mimebundle_()  # IPython's display hook, as a cell's last line calls it
+    view = bundle["application/vnd.jupyter.widget-view+json"]
+    assert view["model_id"] == smd.widget.model_id and view["version_major"] == 2
     assert bundle["text/plain"].startswith("<SpringMassDamperExplorer: zeta = 0.30")
     assert smd.backend == "image" and smd._view.value[:4] == b"\x89PNG"
 

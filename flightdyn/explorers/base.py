@@ -330,9 +330,13 @@ class Explorer(abc.ABC):
         return f"<{type(self).__name__}: {head}>"
 
     def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
-        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude, **kwargs))
-        bundle["text/plain"] = repr(self)
-        return bundle
+        """IPython's rich display hook: the explorer's box as a widget view (its view
+        spec from ipywidgets' public ``Widget.get_view_spec()``, the payload of the
+        ``application/vnd.jupyter.widget-view+json`` output that embedding uses too),
+        with the headline as plain text (what nbval compares). IPython applies
+        ``include``/``exclude`` to the returned bundle."""
+        return {"application/vnd.jupyter.widget-view+json": self.widget.get_view_spec(),
+                "text/plain": repr(self)}
 
 
 # -- shared helpers -----------------------------------------------------------------------
