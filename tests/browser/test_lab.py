@@ -750,7 +750,8 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
                 (inpage if record is None else record).append(f["keyFrame"] - f["key"])
             else:
                 report.notes.append(f"{label}: no frame counted in the page after a key press")
-        nb.wait_idle(timeout=30, quiet=2)
+        # no wait for the kernel here: the next move starts with wait_stable (kernel idle,
+        # no frame for QUIET_MS), which this wait only repeated, 0.1 s a move
         return ms
 
     def type_value(name, slider) -> None:
@@ -811,7 +812,6 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
             problems.append(f"{label}: typed {typed} into '{name}', readout shows {text1}")
         if ms is None:
             problems.append(f"{label}: typing {typed} into '{name}' did not change the figure")
-        nb.wait_idle(timeout=30, quiet=2)
         entry.setdefault("typed_ms", {})[name] = None if ms is None else round(ms, 1)
 
     def drag(name, slider) -> None:
@@ -833,7 +833,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
             return
         y = hb["y"] + hb["height"] / 2
         x0, x1 = tb["x"] - 4, tb["x"] + tb["width"] + 4
-        ex.frames()  # the page counts the figure's frames from here on
+        ex.wait_quiet(QUIET_MS, 5.0)  # the last key move drawn, the kernel idle
         page.mouse.move(hb["x"] + hb["width"] / 2, y)
         page.mouse.down()
         page.mouse.move(x0, y, steps=4)
@@ -997,6 +997,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         problems.append(
             f"{label}: keypress -> pixels {entry['latency_ms']:.0f} ms > {LATENCY_FAIL_MS:.0f} ms"
         )
+    nb.wait_idle(timeout=30, quiet=2)
     ex.show()
     ex.whole(out_dir / f"{stem}-explorer{ex.index}-after.png")
     phase["after"] = time.monotonic()  # the "after" screenshot
