@@ -46,7 +46,9 @@ def _same_points(offsets, roots, atol=1e-9):
 
 
 def _classes(w):
-    return set(w._dom_classes)
+    """The widget's CSS classes, as its synced state sends them to the front end
+    (``Widget.get_state``, public; ``add_class`` writes them)."""
+    return set(w.get_state("_dom_classes")["_dom_classes"])
 
 
 def _values(slider):

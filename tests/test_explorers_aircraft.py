@@ -118,7 +118,8 @@ def test_the_dropdown_lists_every_available_aircraft(kind):
     ex = MAKERS[kind](backend="image")
     try:
         w = ex.controls["aircraft"]
-        assert w.description == "aircraft" and "flightdyn-control-aircraft" in w._dom_classes
+        classes = w.get_state("_dom_classes")["_dom_classes"]  # the synced CSS classes
+        assert w.description == "aircraft" and "flightdyn-control-aircraft" in classes
         assert [v for _, v in w.options] == list(AIRCRAFT) and w.value == "b747"
         assert [label for label, _ in w.options] == [fd.load_aircraft(n).name for n in AIRCRAFT]
         # beside the condition dropdown, in the first row of the box

@@ -330,11 +330,7 @@ class Explorer(abc.ABC):
         return f"<{type(self).__name__}: {head}>"
 
     def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
-        """IPython's rich display hook: the explorer's box as a widget view (its view
-        spec from ipywidgets' public ``Widget.get_view_spec()``, the payload of the
-        ``application/vnd.jupyter.widget-view+json`` output that embedding uses too),
-        with the headline as plain text (what nbval compares). IPython applies
-        ``include``/``exclude`` to the returned bundle."""
+        """The box as a widget view (public ``Widget.get_view_spec()``), the headline as text."""
         return {"application/vnd.jupyter.widget-view+json": self.widget.get_view_spec(),
                 "text/plain": repr(self)}
 

@@ -273,13 +273,15 @@ IPYMPL_HINT = (
 )
 
 
-# Values of every flightdyn control in the kernel, as JSON (a silent user_expression: no
-# output, no execution count, nothing added to the user's namespace).
+# Values of every flightdyn control in the kernel, as JSON {model id: [name, repr]}: the
+# controls of each explorer in the notebook's namespace (public API: Explorer.controls,
+# Widget.model_id). A silent user_expression: no output, no execution count, nothing
+# added to the user's namespace.
 KERNEL_CONTROLS = (
-    "__import__('json').dumps({k: [c[18:], repr(w.value)] for k, w in "
-    "list(__import__('ipywidgets').widgets.widget._instances.items()) "
-    "for c in getattr(w, '_dom_classes', ()) "
-    "if c.startswith('flightdyn-control-') and hasattr(w, 'value')})"
+    "__import__('json').dumps({w.model_id: [name, repr(w.value)] "
+    "for ex in list(globals().values()) "
+    "if isinstance(ex, __import__('flightdyn').explorers.Explorer) "
+    "for name, w in ex.controls.items()})"
 )
 JS_KERNEL_EXPR = """async (expr) => {
   const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
@@ -1192,6 +1194,8 @@ def _run_notebook(notebook, lab, lab_root, browser_context, report, following=No
             for k in range(count)
         ]
         n = len(where)
+        if n and not baseline and not left:  # else the state check above compared nothing
+            problems.append(f"{n} explorer box(es) but the kernel named no explorer control")
         if n == 0 and dom["views"]:
             problems.append(f"{dom['views']} widget outputs but no .flightdyn-explorer box")
         elif n == 0:
