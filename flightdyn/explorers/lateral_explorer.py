@@ -60,8 +60,8 @@ class LateralState(ExplorerState):
     """Plant (scaled, Eq. 5.100), modes, responses to p(0) = 1 rad/s, the Dutch-roll
     phasor, roots [1/s], the loci in each coefficient at the other's value
     (``loci[name] = (Locus, critical values)``), the names of the current roots on each
-    locus (``current_names[name]``, that locus's tracked names) and the loci that bound
-    each view for this condition (``view_loci[name]``).
+    locus (``current_names[name]``, that locus's tracked names) and each locus view's
+    limits for this condition (``views[name]``, from the loci that bound it).
 
     The mode table, the status line and the C_l_beta panel use the tracked names of the
     C_l_beta locus; the C_n_beta panel marks the roots with its own locus's names."""
@@ -82,7 +82,6 @@ class LateralState(ExplorerState):
     unstable: tuple = ()  # the unstable modes (flightdyn.unstable_modes)
     loci: dict = field(default_factory=dict)
     current_names: dict = field(default_factory=dict)
-    view_loci: dict = field(default_factory=dict)
     views: dict = field(default_factory=dict)  # {name: main-view limits} of the condition
     #: what each locus legend lists: (its branch names, critical values shown?)
     legends: tuple = ()
@@ -126,7 +125,7 @@ def _lat_locus(fc, parameter, other_value, critical: bool = True):
 
 @functools.lru_cache(maxsize=CACHE_SIZE)
 def _lat_condition(fc):
-    """Per condition: the loci that bound both views (each coefficient's locus at both
+    """Per condition: both locus views' limits (from each coefficient's locus at both
     ends and the middle of the other's range: the figure fixes its view limits from them,
     so a slider move redraws the branches without rescaling and blitting stays valid),
     the two time windows [s] and the Dutch roll's Level regions."""
@@ -137,7 +136,7 @@ def _lat_condition(fc):
     t_short, t_long = time_windows(modes(statespace.lateral(fc)), ("dutch roll", "roll"),
                                    ("spiral", "roll-spiral"))
     views = {name: _union_view(ls) for name, ls in bounds.items()}
-    return bounds, views, t_short, t_long, regions.level_regions("dutch roll", fc)
+    return views, t_short, t_long, regions.level_regions("dutch roll", fc)
 
 
 def _names_at(roots, ms) -> tuple:
@@ -199,7 +198,7 @@ class LateralExplorer(AircraftExplorer):
     @staticmethod
     def compute(params: LateralParams) -> LateralState:
         fc, a, b = params.fc, params.Cl_beta, params.Cn_beta
-        view_loci, views, ts, tl, dr_regions = _lat_condition(fc)
+        views, ts, tl, dr_regions = _lat_condition(fc)
         fcv = fc.replace(Cl_beta=a, Cn_beta=b)
         plant = statespace.lateral(fcv).scaled()  # Eq. (5.100)
         loci_now = {"Cl_beta": _lat_locus(fc, "Cl_beta", b),
@@ -240,7 +239,7 @@ class LateralExplorer(AircraftExplorer):
             params=params, fc=fcv, plant=plant, modes=ms, x0=x0, t_short=ts, t_long=tl,
             x_short=clipped_response(plant, x0, ts), x_long=clipped_response(plant, x0, tl),
             phasor=ph, roots=roots, names=names, status=status, unstable=unstable_modes(ms),
-            loci=loci_now, current_names=current_names, view_loci=view_loci, views=views,
+            loci=loci_now, current_names=current_names, views=views,
             legends=tuple((loci.branch_names(lc), bool(cr)) for lc, cr in loci_now.values()),
             regions=dr_regions,
             headline=f"{fc.label}, Cl_beta = {a:.4f}, Cn_beta = {b:.4f}", summary=summary,

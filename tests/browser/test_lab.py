@@ -1121,7 +1121,10 @@ def _reusable(page) -> bool:
     newest stack). On 4.4 (the oldest) each notebook gets a fresh page: in a reused page
     the next notebook's explorer cell was found holding the previous notebook's mode
     animation explorer, hidden (twice in two full runs, cause not found), which a fresh
-    page never showed. The version is the app's public ``JupyterFrontEnd.version``."""
+    page never showed. Retried with the locators scoped to the current notebook: in the
+    reused 4.4 page notebook 02 showed one of its two explorers and 03's box stayed
+    hidden (not visible to scroll to), so 4.4 keeps a fresh page. The version is the
+    app's public ``JupyterFrontEnd.version``."""
     try:
         version = page.evaluate("() => window.jupyterapp && window.jupyterapp.version")
         major, minor = (int(x) for x in str(version).split(".")[:2])
