@@ -522,6 +522,10 @@ assert not requests, f"a draw requested {len(requests)} more draws (draw -> draw
 assert not ex.figure.stale, "drawn: pyplot's post-execute draw_all must not redraw it"
 ex.controls["zeta"].value = 0.5
 assert ex._blit.blits == 1, "a slider move blits"
+draws = []
+canvas.mpl_connect("draw_event", lambda event: draws.append(1))
+assert ex.redraw(full=True) == "full" and draws == [1], "drawn once the canvas has drawn"
+assert not requests, "a full redraw after the first frame: no draw_idle round trip"
 x, _ = response.spring_mass_damper_response(0.5, 1.0, ex.state.t)
 np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
 n = len(plt.get_fignums())

@@ -29,8 +29,9 @@ resets, the ranges of :mod:`flightdyn.ranges`), so the figure is updated in plac
 
 Backends. With ipympl active (``%matplotlib widget``) the figure is made the
 documented way: ``plt.figure`` under ``plt.ioff()`` (not displayed by itself), its
-canvas widget placed in the box, full redraws by ``canvas.draw_idle()`` (the front end
-asks for the frame), slider moves by matplotlib's public blitting API
+canvas widget placed in the box; the first frame by ``canvas.draw_idle()`` (the front end
+asks for it once its view is ready), later full redraws by ``canvas.draw()`` (the frame
+goes out at once, no round trip), slider moves by matplotlib's public blitting API
 (:class:`flightdyn.plotting.BlitManager`: ``copy_from_bbox``, ``restore_region``,
 ``draw_artist``, ``blit``). Otherwise (inline backend, other front ends, Agg in tests)
 the figure is an Agg figure outside pyplot, shown as PNG bytes in an

@@ -316,9 +316,12 @@ class BlitManager:
     canvas : FigureCanvas with ``copy_from_bbox`` (Agg, ipympl)
     artists : iterable of Artist
     full_draw : {'draw', 'draw_idle'}
-        How a full redraw is done: ``canvas.draw()`` now, or ``canvas.draw_idle()``
-        (ipympl: the front end asks for the frame; the background is cached when that
-        draw happens, and until then every update is a ``draw_idle``).
+        How a full redraw is done: ``canvas.draw()`` now, or (ipympl) ``canvas.draw_idle()``
+        until the canvas has drawn once, then ``canvas.draw()``. Before its first draw an
+        ipympl canvas must not draw by itself (its front end may not have initialised the
+        view: the front end asks for the first frame, and the background is cached when
+        that draw happens); after it, a direct draw sends the frame without draw_idle's
+        round trip to the front end and back.
     """
 
     def __init__(self, canvas, artists=(), full_draw: str = "draw"):
@@ -330,6 +333,7 @@ class BlitManager:
         self._artists: list = []
         self._background = None
         self._view = None
+        self._drawn = False  # the canvas has drawn (a draw_event): direct draws are safe
         self.full_draws = 0
         self.blits = 0
         for a in artists:
@@ -379,6 +383,7 @@ class BlitManager:
         if canvas is not self.canvas or canvas.is_saving():
             self._background = None
             return
+        self._drawn = True
         self._background = canvas.copy_from_bbox(self.figure.bbox)
         self._draw_animated()
         self._view = self._view_state()
@@ -395,8 +400,7 @@ class BlitManager:
     def update(self, full: bool = False) -> str:
         """Show the current state of the artists; returns 'blit' or 'full'."""
         if full or self._background is None or self._view_changed():
-            if self.full_draw == "draw_idle":
-                self._background = None
+            if self.full_draw == "draw_idle" and not self._drawn:
                 self.canvas.draw_idle()
             else:
                 self.canvas.draw()
@@ -454,7 +458,7 @@ def explorer_figure(figsize, backend: str = "auto") -> tuple[Figure, str]:
 
         with plt.ioff():
             fig = plt.figure(figsize=figsize, layout="none")
-        # The explorer redraws itself (blit or draw_idle per update). In a kernel pyplot
+        # The explorer redraws itself (a blit or a full draw per update). In a kernel pyplot
         # redraws stale figures after each cell (IPython's post-execute draw_all, see
         # matplotlib's "Interactive figures"); BlitManager marks the figure drawn after
         # every blit, so that finds nothing to do.
