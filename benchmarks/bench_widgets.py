@@ -10,7 +10,9 @@ interleaved so that machine load hits all of them alike:
 * update (draw): compute + put the data in the same artists + ``figure.canvas.draw()``;
 * update (blit): compute + artists + restore the cached background and
   ``draw_artist`` the changing artists (what the explorers do on a slider move), + the
-  PNG the Image widget is sent (``Explorer.redraw``);
+  PNG the Image widget is sent (``Explorer.redraw``); where axes limits moved, the moved
+  axes are redrawn first ('axes'), or, if they cannot be redrawn alone, the figure
+  ('full'): the last column counts both;
 * rebuild: compute + a new Figure with every plot built from scratch +
   ``canvas.draw()`` + its PNG (the naive baseline, e.g. ``interact`` with
   ``plt.subplots``, whose inline figure is sent as a PNG too: both sides pay one);
@@ -18,8 +20,9 @@ interleaved so that machine load hits all of them alike:
   a diff image instead).
 
 It prints the medians and the ratios rebuild / update. Goals: compute <= 5 ms, update
-(blit) >= 10x faster than a rebuild. It checks that the blitted pixels equal a full draw
-and that the current-root marker holds the computed roots, and exits non-zero if not.
+(blit) >= 10x faster than a rebuild. It checks that the blitted (and 'axes') pixels
+equal a full draw and that the current-root marker holds the computed roots, and exits
+non-zero if not.
 """
 
 from __future__ import annotations
@@ -91,6 +94,14 @@ def _rebuild(ex, state):
     return fig
 
 
+def _redraw_keeping_regions(ex):
+    """A full draw that records the axes' regions, as the BlitManager's own full draw
+    after limits moved does (a plain one forgets them: the next limit change would be a
+    full draw instead of a redraw of the moved axes)."""
+    ex._blit._want_extents = True
+    ex.figure.canvas.draw()
+
+
 def bench(label, make, control, values, rounds):
     ex = make()
     canvas = ex.figure.canvas
@@ -116,6 +127,7 @@ def bench(label, make, control, values, rounds):
         prev = new
         canvas.draw()  # a full draw; the draw event re-caches the background
         times["draw"].append(time.perf_counter() - t0)
+        _redraw_keeping_regions(ex)  # as after the explorer's own update (untimed)
 
         v = values[k % len(values)]
         k += 1
@@ -127,11 +139,11 @@ def bench(label, make, control, values, rounds):
         prev = state
         times["blit"].append(time.perf_counter() - t0)
         hows.append(how)
-        if how == "blit":
+        if how in ("blit", "axes"):
             blitted = np.asarray(canvas.buffer_rgba()).copy()
-            canvas.draw()
+            _redraw_keeping_regions(ex)
             if not np.array_equal(blitted, np.asarray(canvas.buffer_rgba())):
-                print(f"FAIL {label}: blitted pixels differ from a full draw at {v}")
+                print(f"FAIL {label}: {how} pixels differ from a full draw at {v}")
                 ok = False
         marker = _current_marker(ex)
         if marker is not None:
@@ -151,7 +163,7 @@ def bench(label, make, control, values, rounds):
         times["rebuild"].append(time.perf_counter() - t0)
     med = {key: statistics.median(val) for key, val in times.items()}
     ex.close()
-    return med, ok, hows.count("full")
+    return med, ok, (hows.count("full"), hows.count("axes"))
 
 
 def _current_marker(ex):
@@ -167,16 +179,20 @@ def _current_marker(ex):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument("--only", default="", help="only the explorers whose label "
+                        "contains this text")
     args = parser.parse_args(argv)
     print("flightdyn.explorers: one slider update vs rebuilding the figure (Agg, medians)")
     print(f"  rounds: {args.rounds} per explorer; "
           f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")
     header = (f"  {'explorer':30s} {'compute':>9s} {'upd/draw':>9s} {'upd/blit':>9s} "
               f"{'rebuild':>9s} {'png':>8s}  {'rebuild/draw':>12s} {'rebuild/blit':>12s}"
-              "  full redraws")
+              "  full/axes redraws")
     print(header)
     ok_all, notes = True, []
     for label, make, control, values in _cases():
+        if args.only not in label:
+            continue
         med, ok, fulls = bench(label, make, control, values, args.rounds)
         ok_all &= ok
         r_draw = med["rebuild"] / med["draw"]
@@ -184,7 +200,7 @@ def main(argv=None) -> int:
         ms = {k: v * 1e3 for k, v in med.items()}
         print(f"  {label:30s} {ms['compute']:7.2f}ms {ms['draw']:7.1f}ms {ms['blit']:7.1f}ms "
               f"{ms['rebuild']:7.1f}ms {ms['png']:6.1f}ms  {r_draw:11.1f}x {r_blit:11.1f}x"
-              f"  {fulls}/{args.rounds}")
+              f"  {fulls[0]}/{fulls[1]} of {args.rounds}")
         if med["compute"] > GOAL_COMPUTE:
             notes.append(f"{label}: compute {ms['compute']:.2f} ms above the goal of "
                          f"{GOAL_COMPUTE * 1e3:g} ms")

@@ -1219,10 +1219,10 @@ def _constant_coefficient(lam: np.ndarray) -> float:
 
 
 def _hurwitz(lam: np.ndarray) -> float:
-    if len(lam) == 4:
-        _, a3, a2, a1, a0 = np.real(np.poly(lam))
-        return float(a3 * a2 * a1 - a1**2 - a3**2 * a0)  # Routh-Hurwitz Delta_3
-    i, j = np.triu_indices(len(lam), 1)  # Orlando's formula: prod (lambda_i + lambda_j)
+    # Orlando's formula: Delta_{n-1} = (-1)^(n(n-1)/2) prod_{i<j} (lambda_i + lambda_j);
+    # for n = 4 the sign is +, and it equals Routh-Hurwitz a3 a2 a1 - a1^2 - a3^2 a0
+    # (tests/test_loci.py checks both), without forming the coefficients
+    i, j = np.triu_indices(len(lam), 1)
     return float(np.real(np.prod(lam[i] + lam[j])))
 
 

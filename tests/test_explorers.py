@@ -259,6 +259,37 @@ def test_smd_slider_moves_are_blitted(smd):
     assert smd._blit.blits == blits + 1 and smd._view.value != png
 
 
+@pytest.mark.parametrize("make, name", [
+    (lambda: explorers.longitudinal(backend="image"), "static_margin"),
+    (lambda: explorers.yaw_damper(backend="image"), "gain"),
+    (lambda: explorers.control_inputs(backend="image"), "amplitude"),
+])
+def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name):
+    """Across the whole slider range, every update that redraws only the axes whose
+    limits moved ('axes') shows exactly the pixels of a plain full draw of that state,
+    and the Image widget is sent those pixels."""
+    ex = make()
+    try:
+        bm, canvas, slider = ex._blit, ex.figure.canvas, ex.controls[name]
+        values = _values(slider) if hasattr(slider, "options") else list(
+            np.linspace(slider.min, slider.max, 41))
+        for v in values[:: max(1, len(values) // 24)] + values[-1:]:
+            n = bm.axes_draws
+            slider.value = v
+            ex.flush()
+            if bm.axes_draws == n:
+                continue
+            shown = np.asarray(canvas.buffer_rgba()).copy()
+            assert ex._view.value == plotting.canvas_png(canvas)
+            bm._want_extents = True  # keep the regions for the next move
+            canvas.draw()
+            np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
+                                          err_msg=f"{name} = {v}")
+        assert bm.axes_draws >= 2, "no update redrew only the moved axes"
+    finally:
+        ex.close()
+
+
 # -- wiring: longitudinal ---------------------------------------------------------------------
 
 @pytest.fixture(scope="module")

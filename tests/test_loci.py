@@ -598,10 +598,11 @@ def test_forced_affine_is_wrong_for_CL_alphadot(fc2):
     assert not np.allclose(forced.matrices(values), direct, rtol=1e-9, atol=0)
 
 
-def test_hurwitz_determinant_is_orlando_product():
+def test_hurwitz_determinant_equals_routh_hurwitz_of_the_coefficients():
+    # Delta_3 = a3 a2 a1 - a1^2 - a3^2 a0 of the monic quartic with these roots
     lam = np.array([-0.5 + 0.7j, -0.5 - 0.7j, 0.2, -1.3])
-    i, j = np.triu_indices(4, 1)
-    assert loci._hurwitz(lam) == pytest.approx(np.real(np.prod(lam[i] + lam[j])), rel=1e-12)
+    _, a3, a2, a1, a0 = np.real(np.poly(lam))
+    assert loci._hurwitz(lam) == pytest.approx(a3 * a2 * a1 - a1**2 - a3**2 * a0, rel=1e-12)
     assert loci._hurwitz(np.array([0.3j, -0.3j, -1.0, -2.0])) == pytest.approx(0, abs=1e-12)
 
 
@@ -887,11 +888,10 @@ def test_event_functions_against_hand_values():
     # discriminant prod_{i<j} (l_i - l_j)^2 = (1 2 3 1 2 1)^2 = 144 (distinct real roots)
     assert fd.event_function("coalescence")(lam) == pytest.approx(144.0)
     assert fd.event_function("real")(lam) == pytest.approx(24.0)  # prod lambda = a0
-    # Hurwitz Delta_3 of a quartic = Orlando's prod_{i<j} (l_i + l_j) (sign +1 for n = 4)
+    # Hurwitz Delta_3 of (s^2 + 2 s + 5)(s + 3)(s + 0.5) = s^4 + 5.5 s^3 + 13.5 s^2
+    # + 20.5 s + 7.5, by hand: a3 a2 a1 - a1^2 - a3^2 a0 = 1522.125 - 420.25 - 226.875
     lam = np.array([-1 + 2j, -1 - 2j, -3.0, -0.5])
-    i, j = np.triu_indices(4, 1)
-    orlando = float(np.real(np.prod(lam[i] + lam[j])))
-    assert fd.event_function("pair")(lam) == pytest.approx(orlando, rel=1e-12)
+    assert fd.event_function("pair")(lam) == pytest.approx(875.0, rel=1e-12)
     on_axis = np.array([1j, -1j, -3.0, -0.5])  # a pair on the imaginary axis
     assert fd.event_function("pair")(on_axis) == pytest.approx(0.0, abs=1e-12)
     with pytest.raises(fd.InputError, match="kind"):

@@ -322,6 +322,82 @@ def test_blitting_gives_the_same_pixels_as_a_full_draw(lon):
     assert not drawn.lines["q"].get_animated()
 
 
+def _two_panels(lon, **fig_kw):
+    """A response in two side-by-side panels (axes 0: u, alpha; axes 1: q, theta)."""
+    t, x = _t_x(lon, n=101)
+    fig = plotting.new_figure(figsize=(8.0, 3.0), layout="none", **fig_kw)
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.85, wspace=0.35)
+    axes = fig.subplots(1, 2)
+    panels = [plotting.plot_response(t, x[:, :2], states=lon.states[:2], ax=axes[0]),
+              plotting.plot_response(t, x[:, 2:], states=lon.states[2:], ax=axes[1])]
+    bm = plotting.BlitManager(fig.canvas, [a for p in panels for a in p.animated])
+    return t, x, fig, panels, bm
+
+
+def _full_draw_pixels(fig):
+    """The pixels of a plain full draw of ``fig`` as it is now (on a copy of its canvas
+    buffer after canvas.draw(), which the BlitManager's draw_event handler leaves alone
+    apart from drawing the animated artists on top, as a full update does)."""
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+def test_blit_manager_redraws_only_the_axes_whose_limits_moved(lon):
+    """Limits moving in one panel: the first time a full draw (which records the panels'
+    regions), then only that panel is redrawn ('axes'), and the pixels equal a plain full
+    draw of the same state, as do those of the blits that follow."""
+    t, x, fig, panels, bm = _two_panels(lon)
+    assert bm.update() == "full"
+    x2 = x.copy()
+    x2[:, 0] *= 8.0  # u grows: panel 0's y-limits move, panel 1's stay
+    panels[0].update((t, x2[:, :2]))
+    assert bm.update() == "full"  # the regions were not recorded yet
+    for scale in (0.05, 3.0, 40.0):  # tick labels of other widths too ("-0.05", "100")
+        y0 = panels[1].axes[0].get_ylim()
+        panels[0].update((t, scale * x2[:, :2]))
+        assert panels[1].axes[0].get_ylim() == y0
+        assert bm.update() == "axes"
+        shown = np.asarray(fig.canvas.buffer_rgba()).copy()
+        bm._want_extents = True  # the check's own full draw keeps the regions recorded
+        np.testing.assert_array_equal(shown, _full_draw_pixels(fig), err_msg=f"x {scale}")
+        panels[1].update((t, 0.9 * x[:, 2:]))  # data only: a blit over the new background
+        assert bm.update() == "blit"
+        shown = np.asarray(fig.canvas.buffer_rgba()).copy()
+        bm._want_extents = True
+        np.testing.assert_array_equal(shown, _full_draw_pixels(fig))
+    assert (bm.axes_draws, bm.blits) == (3, 3)
+
+
+def test_blit_manager_draws_all_when_a_redrawn_region_is_shared(lon):
+    """A figure-level title over a panel, every panel changed, a see-through figure face:
+    each makes the update a full draw (only that gives a full draw's pixels)."""
+    for case in ("suptitle", "both", "transparent"):
+        kw = {"facecolor": "none"} if case == "transparent" else {}
+        t, x, fig, panels, bm = _two_panels(lon, **kw)
+        if case == "suptitle":
+            fig.suptitle("a title across the figure", y=0.8, fontsize=20)
+        bm.update()
+        for scale in (5.0, 50.0):
+            panels[0].update((t, scale * x[:, :2]))
+            if case == "both":
+                panels[1].update((t, scale * x[:, 2:]))
+            assert bm.update() == "full", case
+
+
+def test_blit_manager_redraws_an_inset_with_the_axes_under_it(lon):
+    """An inset inside a panel shares its region: both are redrawn, in drawing order."""
+    t, x, fig, panels, bm = _two_panels(lon)
+    inset = panels[0].axes[0].inset_axes([0.55, 0.55, 0.4, 0.4])
+    inset.plot([0, 1], [1, 0], color="k")
+    bm.update()
+    panels[0].update((t, 6.0 * x[:, :2]))
+    bm.update()  # full: records the regions
+    panels[0].update((t, 60.0 * x[:, :2]))
+    assert bm.update() == "axes"
+    shown = np.asarray(fig.canvas.buffer_rgba()).copy()
+    np.testing.assert_array_equal(shown, _full_draw_pixels(fig))
+
+
 def test_blit_manager_redraws_all_when_a_title_changes(lon):
     """A phasor's title (its mode's name) is static text: when it changes, the cached
     background is stale, so the update must be a full draw, and the pixels then equal a

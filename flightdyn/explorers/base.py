@@ -33,7 +33,7 @@ canvas widget placed in the box; the first frame by ``canvas.draw_idle()`` (the 
 asks for it once its view is ready), later full redraws by ``canvas.draw()`` (the frame
 goes out at once, no round trip), slider moves by matplotlib's public blitting API
 (:class:`flightdyn.plotting.BlitManager`: ``copy_from_bbox``, ``restore_region``,
-``draw_artist``, ``blit``). Otherwise (inline backend, other front ends, Agg in tests)
+``draw_artist``, ``blit``; where a move rescales some axes, only those are drawn again). Otherwise (inline backend, other front ends, Agg in tests)
 the figure is an Agg figure outside pyplot, shown as PNG bytes in an
 ``ipywidgets.Image`` (widget state only, so nbval never sees a stray output).
 
@@ -302,7 +302,7 @@ class Explorer(abc.ABC):
         self.updates += 1
 
     def redraw(self, full: bool = False) -> str:
-        """Blit (or redraw all: ``full``, or axes limits moved): 'blit' or 'full'."""
+        """Blit ('blit'; 'axes': moved axes redrawn first) or redraw all ('full')."""
         with self._lock:
             how = self._blit.update(full)
             if self.backend == "image":

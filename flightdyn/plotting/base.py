@@ -15,8 +15,11 @@ import io
 import math
 
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
 
 __all__ = [
     "MODE_COLORS", "STATE_COLORS", "STATE_LABELS", "PARAMETER_LABELS", "PARAMETER_TEXT",
@@ -306,10 +309,17 @@ class BlitManager:
 
     The artists are marked animated, so a full ``canvas.draw()`` leaves them out; after
     every full draw (``draw_event``) the background is cached and the artists drawn on
-    top. :meth:`update` then restores the background, draws the artists and blits,
-    unless the view changed (axes limits, positions or titles, figure size) or
-    ``full=True``, in which case it does a full draw. Saving the figure (``savefig``)
-    draws animated artists as usual and invalidates the cached background.
+    top. :meth:`update` then restores the background, draws the artists and blits.
+    When the view of some axes changed (limits, position, visibility or titles), only
+    those axes are redrawn into the background, over the figure's own face: their
+    region (the tight bounding box, before and after the change, holding the tick
+    labels) is painted with the figure patch and the axes drawn again, so the pixels
+    equal a full draw's (tests/test_plotting.py compares them). Axes whose regions
+    overlap are redrawn together. A full draw is done instead when the figure itself
+    changed (size, dpi, the list of axes), has a layout engine or a see-through face,
+    when a figure-level artist (a suptitle, a figure legend) lies in a region, when
+    every axes changed, or when ``full=True``. Saving the figure (``savefig``) draws the
+    animated artists as usual and invalidates the cached background.
 
     Parameters
     ----------
@@ -322,7 +332,16 @@ class BlitManager:
         view: the front end asks for the first frame, and the background is cached when
         that draw happens); after it, a direct draw sends the frame without draw_idle's
         round trip to the front end and back.
+
+    Attributes
+    ----------
+    full_draws, axes_draws, blits : int
+        How many updates were full draws, redraws of some axes, and blits.
     """
+
+    #: Margin [px] around an axes' tight bounding box in the region redrawn with it
+    #: (antialiased edges reach about a pixel beyond the box).
+    PAD_PX = 3
 
     def __init__(self, canvas, artists=(), full_draw: str = "draw"):
         if full_draw not in ("draw", "draw_idle"):
@@ -333,8 +352,12 @@ class BlitManager:
         self._artists: list = []
         self._background = None
         self._view = None
+        self._extents: dict = {}  # axes -> its region as drawn last [px]
+        self._now: dict = {}  # the changed axes -> their regions after the change [px]
+        self._want_extents = False  # record the regions at the next full draw
         self._drawn = False  # the canvas has drawn (a draw_event): direct draws are safe
         self.full_draws = 0
+        self.axes_draws = 0
         self.blits = 0
         for a in artists:
             self.add(a)
@@ -358,25 +381,84 @@ class BlitManager:
             a.set_animated(False)
         self._background = None
 
-    def _view_state(self) -> tuple[np.ndarray, tuple]:
-        """Figure size, dpi, and every axes' limits, position and visibility; and the
-        axes' titles (static text that a plot may change, e.g. a phasor's mode name)."""
+    def _view_state(self) -> tuple:
+        """(figure size and dpi, the axes, each axes' (limits, position, visibility;
+        titles)): the titles are static text a plot may change (a phasor's mode name)."""
         fig = self.figure
-        state = [*fig.bbox.bounds, fig.dpi, len(fig.axes)]
-        for ax in fig.axes:
-            state += [*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
-                      float(ax.get_visible())]
-        titles = tuple(ax.get_title(loc) for ax in fig.axes for loc in ("left", "center",
-                                                                         "right"))
-        return np.array(state, dtype=float), titles
+        axes = tuple(fig.axes)
+        per_axes = [(np.array([*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
+                               float(ax.get_visible())], dtype=float),
+                     tuple(ax.get_title(loc) for loc in ("left", "center", "right")))
+                    for ax in axes]
+        return np.array([*fig.bbox.bounds, fig.dpi], dtype=float), axes, per_axes
 
-    def _view_changed(self) -> bool:
+    def _changed_axes(self) -> list | None:
+        """The axes whose view changed since the last draw; None if the figure's did."""
         if self._view is None:
-            return True
-        (now, titles), (old, old_titles) = self._view_state(), self._view
+            return None
+        (fig_now, axes_now, now), (fig_old, axes_old, old) = self._view_state(), self._view
+        if axes_now != axes_old or not np.allclose(fig_now, fig_old, rtol=1e-9, atol=1e-9):
+            return None
         # constrained layout moves axes by ~1e-16 between draws: compare with a tolerance
-        return titles != old_titles or old.shape != now.shape or not np.allclose(
-            now, old, rtol=1e-9, atol=1e-9)
+        return [ax for ax, (a, ta), (b, tb) in zip(axes_now, now, old)
+                if ta != tb or not np.allclose(a, b, rtol=1e-9, atol=1e-9)]
+
+    def _extent(self, ax, renderer) -> Bbox:
+        """The region [px] of ``ax`` without its animated artists: its tight bounding
+        box (tick labels, titles, legend), padded by PAD_PX, on whole pixels."""
+        static = [a for a in ax.get_children() if a.get_visible() and not a.get_animated()]
+        bb = ax.get_tightbbox(renderer, bbox_extra_artists=static)
+        if bb is None:  # an invisible axes: nothing drawn
+            return Bbox.from_extents(0, 0, 0, 0)
+        p = self.PAD_PX
+        return Bbox.from_extents(math.floor(bb.x0) - p, math.floor(bb.y0) - p,
+                                 math.ceil(bb.x1) + p, math.ceil(bb.y1) + p)
+
+    def _axes_to_redraw(self, changed) -> dict | None:
+        """{axes: region} to redraw for the ``changed`` axes (with any axes whose region
+        overlaps theirs), or None if only a full draw gives the right pixels."""
+        fig = self.figure
+        face = fig.patch
+        if (fig.get_layout_engine() is not None or not face.get_visible()
+                or to_rgba(face.get_facecolor())[3] < 1.0 or fig.subfigs):
+            return None
+        renderer = self.canvas.get_renderer()
+        group, self._now = {}, {}
+        for ax in changed:  # what it covered before the change and what it covers now
+            old = self._extents[ax]
+            self._now[ax] = self._extent(ax, renderer)
+            group[ax] = Bbox.union([old, self._now[ax]])
+        grown = True
+        while grown:  # an axes overlapping a redrawn region is redrawn too
+            grown = False
+            for ax in fig.axes:
+                if ax not in group and any(self._extents[ax].overlaps(r)
+                                           for r in group.values()):
+                    group[ax], grown = self._extents[ax], True
+        if len(group) == len(fig.axes):
+            return None
+        for a in fig.get_children():  # figure-level artists: drawn only by a full draw
+            if (a is face or isinstance(a, Axes) or not a.get_visible()
+                    or a.get_animated()):
+                continue
+            box = a.get_window_extent(renderer)
+            if any(box.overlaps(r) for r in group.values()):
+                return None
+        return group
+
+    def _redraw_axes(self, group: dict) -> None:
+        """Paint each region with the figure's face, then draw its axes (in the figure's
+        drawing order: zorder, then the order of ``figure.axes``)."""
+        fig, face = self.figure, self.figure.patch
+        try:
+            for region in group.values():
+                face.set_clip_box(region)
+                fig.draw_artist(face)
+        finally:
+            face.set_clip_box(None)
+        order = {ax: k for k, ax in enumerate(fig.axes)}
+        for ax in sorted(group, key=lambda a: (a.get_zorder(), order[a])):
+            fig.draw_artist(ax)
 
     def _on_draw(self, event):
         canvas = event.canvas if event is not None else self.canvas
@@ -387,6 +469,12 @@ class BlitManager:
         self._background = canvas.copy_from_bbox(self.figure.bbox)
         self._draw_animated()
         self._view = self._view_state()
+        # the regions cost about a third of a full draw: recorded only after a full draw
+        # that limits moving made (more such moves, a drag, usually follow)
+        self._extents = {}
+        if self._want_extents:
+            renderer = canvas.get_renderer()
+            self._extents = {ax: self._extent(ax, renderer) for ax in self.figure.axes}
         # drawn: what the canvas shows matches the artists. (Drawing the animated artists
         # marks some children stale; left so, pyplot's post-execute draw_all, which ipykernel
         # also runs after every comm message, would request another draw: a draw loop.)
@@ -398,8 +486,16 @@ class BlitManager:
                 self.figure.draw_artist(a)
 
     def update(self, full: bool = False) -> str:
-        """Show the current state of the artists; returns 'blit' or 'full'."""
-        if full or self._background is None or self._view_changed():
+        """Show the current state of the artists; returns 'blit', 'axes' (some axes
+        redrawn, then a blit) or 'full'."""
+        group, self._want_extents = {}, False
+        if not full and self._background is not None:
+            changed = self._changed_axes()
+            if changed and not self._extents:  # a full draw, which records the regions
+                changed, self._want_extents = None, True
+            group = None if changed is None else (
+                self._axes_to_redraw(changed) if changed else {})
+        if full or self._background is None or group is None:
             if self.full_draw == "draw_idle" and not self._drawn:
                 self.canvas.draw_idle()
             else:
@@ -407,13 +503,19 @@ class BlitManager:
             self.full_draws += 1
             return "full"
         self.canvas.restore_region(self._background)
+        if group:
+            self._redraw_axes(group)
+            self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+            self._view = self._view_state()
+            self._extents.update(self._now)  # the regions now drawn
         self._draw_animated()
         self.canvas.blit(self.figure.bbox)
         self.figure.stale = False  # shown (see _on_draw)
+        if group:
+            self.axes_draws += 1
+            return "axes"
         self.blits += 1
         return "blit"
-
-
 
 
 # -- roots in the s-plane ------------------------------------------------------------------

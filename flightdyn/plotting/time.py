@@ -139,8 +139,10 @@ class TimeResponsePlot(Drawn):
         for j, s in enumerate(self.states):
             self.lines[s].set_data(t_arr, x_arr[:, j])
         if rescale_t and t_arr.size > 1:
+            xlim = (float(t_arr[0]), float(t_arr[-1]))
             for ax in self.axes:
-                ax.set_xlim(float(t_arr[0]), float(t_arr[-1]))
+                if ax.get_xlim() != xlim:  # unchanged limits: no callbacks, no re-layout
+                    ax.set_xlim(*xlim)
         self.clipped = False
         x0 = np.abs(x_arr[0]) if x_arr.shape[0] else np.zeros(len(self.states))
         overall = float(np.nanmax(x0)) if x0.size and np.nanmax(x0) > 0 else 0.0
@@ -157,7 +159,8 @@ class TimeResponsePlot(Drawn):
             self.clipped |= clipped
             if self.sticky:
                 ylim = sticky_ylim(ax.get_ylim(), ylim, span[:, cols], cap)
-            ax.set_ylim(*ylim)
+            if ax.get_ylim() != tuple(ylim):
+                ax.set_ylim(*ylim)
         if status is None:
             status = _response_status(resp, self.clipped) if resp is not None else ""
         elif self.clipped and status and "clipped" not in status:
