@@ -33,9 +33,10 @@ canvas widget placed in the box; the first frame by ``canvas.draw_idle()`` (the 
 asks for it once its view is ready), later full redraws by ``canvas.draw()`` (the frame
 goes out at once, no round trip), slider moves by matplotlib's public blitting API
 (:class:`flightdyn.plotting.BlitManager`: ``copy_from_bbox``, ``restore_region``,
-``draw_artist``, ``blit``; where a move rescales some axes, only those are drawn again). Otherwise (inline backend, other front ends, Agg in tests)
-the figure is an Agg figure outside pyplot, shown as PNG bytes in an
-``ipywidgets.Image`` (widget state only, so nbval never sees a stray output).
+``draw_artist``, ``blit``; where a move rescales some axes, only those are drawn
+again). Otherwise (inline backend, other front ends, Agg in tests) the figure is an Agg
+figure outside pyplot, shown as PNG bytes in an ``ipywidgets.Image`` (widget state
+only, so nbval never sees a stray output).
 
 Threading (decision). JupyterLab 4.4-4.6 sends comm messages to a kernel subshell by
 default (setting "Kernel Comms over subshells", ``commsOverSubshells`` in

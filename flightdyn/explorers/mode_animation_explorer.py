@@ -122,7 +122,9 @@ class ModeShapeExplorer(AircraftExplorer):
     """
 
     title = "mode shape"
-    #: another path (mode or condition) or exaggeration redraws the whole figure
+    #: another path (mode or condition) or exaggeration redraws the whole figure (the
+    #: side view, which an exaggeration changes, is most of it: redrawing that axes alone
+    #: measured no faster than a full draw)
     redraw_when = ("path", "exaggeration")
 
     def __init__(self, aircraft="b747", condition=None, axis: str = "longitudinal", mode=None,

@@ -310,8 +310,8 @@ class BlitManager:
     The artists are marked animated, so a full ``canvas.draw()`` leaves them out; after
     every full draw (``draw_event``) the background is cached and the artists drawn on
     top. :meth:`update` then restores the background, draws the artists and blits.
-    When the view of some axes changed (limits, position, visibility or titles), only
-    those axes are redrawn into the background, over the figure's own face: their
+    When the view of some axes changed (limits, position, visibility, titles or axis
+    labels), only those axes are redrawn into the background, over the figure's own face: their
     region (the tight bounding box, before and after the change, holding the tick
     labels) is painted with the figure patch and the axes drawn again, so the pixels
     equal a full draw's (tests/test_plotting.py compares them). Axes whose regions
@@ -383,12 +383,14 @@ class BlitManager:
 
     def _view_state(self) -> tuple:
         """(figure size and dpi, the axes, each axes' (limits, position, visibility;
-        titles)): the titles are static text a plot may change (a phasor's mode name)."""
+        titles and axis labels)): titles and labels are static text a plot may change
+        (a phasor's mode name, a mode animation's height scale)."""
         fig = self.figure
         axes = tuple(fig.axes)
         per_axes = [(np.array([*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
                                float(ax.get_visible())], dtype=float),
-                     tuple(ax.get_title(loc) for loc in ("left", "center", "right")))
+                     (*(ax.get_title(loc) for loc in ("left", "center", "right")),
+                      ax.get_xlabel(), ax.get_ylabel()))
                     for ax in axes]
         return np.array([*fig.bbox.bounds, fig.dpi], dtype=float), axes, per_axes
 
