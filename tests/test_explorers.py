@@ -259,15 +259,17 @@ def test_smd_slider_moves_are_blitted(smd):
     assert smd._blit.blits == blits + 1 and smd._view.value != png
 
 
-@pytest.mark.parametrize("make, name", [
-    (lambda: explorers.longitudinal(backend="image"), "static_margin"),
-    (lambda: explorers.yaw_damper(backend="image"), "gain"),
-    (lambda: explorers.control_inputs(backend="image"), "amplitude"),
+@pytest.mark.parametrize("make, name, at_least", [
+    (lambda: explorers.longitudinal(backend="image"), "static_margin", 2),
+    (lambda: explorers.yaw_damper(backend="image"), "gain", 2),
+    (lambda: explorers.control_inputs(backend="image"), "amplitude", 2),
+    # condition 2: a locus legend changes with the response limits near C_n_beta = -0.03
+    (lambda: explorers.lateral(backend="image"), "Cn_beta", 1),
 ])
-def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name):
+def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name, at_least):
     """Across the whole slider range, every update that redraws only the axes whose
-    limits moved ('axes') shows exactly the pixels of a plain full draw of that state,
-    and the Image widget is sent those pixels."""
+    limits or legend changed ('axes') shows exactly the pixels of a plain full draw of
+    that state, and the Image widget is sent those pixels."""
     ex = make()
     try:
         bm, canvas, slider = ex._blit, ex.figure.canvas, ex.controls[name]
@@ -285,7 +287,7 @@ def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name):
             canvas.draw()
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
                                           err_msg=f"{name} = {v}")
-        assert bm.axes_draws >= 2, "no update redrew only the moved axes"
+        assert bm.axes_draws >= at_least, "too few updates redrew only the moved axes"
     finally:
         ex.close()
 

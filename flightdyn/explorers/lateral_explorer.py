@@ -83,8 +83,6 @@ class LateralState(ExplorerState):
     loci: dict = field(default_factory=dict)
     current_names: dict = field(default_factory=dict)
     views: dict = field(default_factory=dict)  # {name: main-view limits} of the condition
-    #: what each locus legend lists: (its branch names, critical values shown?)
-    legends: tuple = ()
     regions: Any = None  # the Dutch roll's Level regions (flightdyn.level_regions)
     levels: dict = field(default_factory=dict)  # {mode: MIL-F-8785C level}
 
@@ -166,7 +164,8 @@ class LateralExplorer(AircraftExplorer):
     """
 
     title = "lateral"
-    redraw_when = ("params.fc", "params.levels", "legends")
+    #: (a changed legend redraws its locus panel alone: BlitManager compares legends)
+    redraw_when = ("params.fc", "params.levels")
 
     def __init__(self, aircraft="b747", condition=None, Cl_beta=None, Cn_beta=None, *,
                  levels: bool = False, backend: str = "auto"):
@@ -240,7 +239,6 @@ class LateralExplorer(AircraftExplorer):
             x_short=clipped_response(plant, x0, ts), x_long=clipped_response(plant, x0, tl),
             phasor=ph, roots=roots, names=names, status=status, unstable=unstable_modes(ms),
             loci=loci_now, current_names=current_names, views=views,
-            legends=tuple((loci.branch_names(lc), bool(cr)) for lc, cr in loci_now.values()),
             regions=dr_regions,
             headline=f"{fc.label}, Cl_beta = {a:.4f}, Cn_beta = {b:.4f}", summary=summary,
             mode_table_text=table, mode_table_html=mode_table_html(ms), levels=lv,

@@ -304,22 +304,35 @@ class Drawn:
 
 # -- blitting --------------------------------------------------------------------
 
+def _legend_texts(ax) -> list:
+    """The entries of the legends of ``ax`` and of its insets (``ax.child_axes``)."""
+    out = []
+    for a in (ax, *ax.child_axes):
+        legend = a.get_legend()
+        if legend is not None:
+            out += [t.get_text() for t in legend.get_texts()]
+    return out
+
+
 class BlitManager:
     """Redraw only the changing artists over a cached background.
 
     The artists are marked animated, so a full ``canvas.draw()`` leaves them out; after
     every full draw (``draw_event``) the background is cached and the artists drawn on
     top. :meth:`update` then restores the background, draws the artists and blits.
-    When the view of some axes changed (limits, position, visibility, titles or axis
-    labels), only those axes are redrawn into the background, over the figure's own face: their
-    region (the tight bounding box, before and after the change, holding the tick
-    labels) is painted with the figure patch and the axes drawn again, so the pixels
-    equal a full draw's (tests/test_plotting.py compares them). Axes whose regions
-    overlap are redrawn together. A full draw is done instead when the figure itself
+
+    When the view of some axes changed (limits, position, visibility, titles, axis
+    labels or legend entries), only those axes are drawn again into the background
+    ('axes'): each one's region (its tight bounding box before and after the change,
+    tick labels included) is painted with the figure's face and the axes drawn over it,
+    so the pixels equal a full draw's (tests/test_plotting.py, tests/test_explorers.py).
+    Axes whose regions overlap are redrawn together. The regions cost about a third of
+    a full draw to measure, so they are recorded by the full draw of the first such
+    change after any other full draw. A full draw is done instead when the figure itself
     changed (size, dpi, the list of axes), has a layout engine or a see-through face,
     when a figure-level artist (a suptitle, a figure legend) lies in a region, when
-    every axes changed, or when ``full=True``. Saving the figure (``savefig``) draws the
-    animated artists as usual and invalidates the cached background.
+    every axes would be redrawn, or when ``full=True``. Saving the figure (``savefig``)
+    draws the animated artists as usual and invalidates the cached background.
 
     Parameters
     ----------
@@ -341,7 +354,7 @@ class BlitManager:
 
     #: Margin [px] around an axes' tight bounding box in the region redrawn with it
     #: (antialiased edges reach about a pixel beyond the box).
-    PAD_PX = 3
+    PAD_PX = 1
 
     def __init__(self, canvas, artists=(), full_draw: str = "draw"):
         if full_draw not in ("draw", "draw_idle"):
@@ -383,14 +396,14 @@ class BlitManager:
 
     def _view_state(self) -> tuple:
         """(figure size and dpi, the axes, each axes' (limits, position, visibility;
-        titles and axis labels)): titles and labels are static text a plot may change
-        (a phasor's mode name, a mode animation's height scale)."""
+        titles, axis labels and legend entries)): static text a plot may change (a
+        phasor's mode name, a mode animation's height scale, a locus's branch names)."""
         fig = self.figure
         axes = tuple(fig.axes)
         per_axes = [(np.array([*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
                                float(ax.get_visible())], dtype=float),
                      (*(ax.get_title(loc) for loc in ("left", "center", "right")),
-                      ax.get_xlabel(), ax.get_ylabel()))
+                      ax.get_xlabel(), ax.get_ylabel(), *_legend_texts(ax)))
                     for ax in axes]
         return np.array([*fig.bbox.bounds, fig.dpi], dtype=float), axes, per_axes
 
