@@ -366,7 +366,6 @@ class BlitManager:
         self._background = None
         self._view = None
         self._extents: dict = {}  # axes -> its region as drawn last [px]
-        self._now: dict = {}  # the changed axes -> their regions after the change [px]
         self._want_extents = False  # record the regions at the next full draw
         self._drawn = False  # the canvas has drawn (a draw_event): direct draws are safe
         self.full_draws = 0
@@ -429,20 +428,20 @@ class BlitManager:
         return Bbox.from_extents(math.floor(bb.x0) - p, math.floor(bb.y0) - p,
                                  math.ceil(bb.x1) + p, math.ceil(bb.y1) + p)
 
-    def _axes_to_redraw(self, changed) -> dict | None:
-        """{axes: region} to redraw for the ``changed`` axes (with any axes whose region
-        overlaps theirs), or None if only a full draw gives the right pixels."""
+    def _axes_to_redraw(self, changed) -> tuple[dict, dict] | None:
+        """({axes: region to paint}, {changed axes: its region after the change}) for the
+        ``changed`` axes, with any axes whose region overlaps theirs; None if only a full
+        draw gives the right pixels."""
         fig = self.figure
         face = fig.patch
         if (fig.get_layout_engine() is not None or not face.get_visible()
                 or to_rgba(face.get_facecolor())[3] < 1.0 or fig.subfigs):
             return None
         renderer = self.canvas.get_renderer()
-        group, self._now = {}, {}
+        group, now = {}, {}
         for ax in changed:  # what it covered before the change and what it covers now
-            old = self._extents[ax]
-            self._now[ax] = self._extent(ax, renderer)
-            group[ax] = Bbox.union([old, self._now[ax]])
+            now[ax] = self._extent(ax, renderer)
+            group[ax] = Bbox.union([self._extents[ax], now[ax]])
         grown = True
         while grown:  # an axes overlapping a redrawn region is redrawn too
             grown = False
@@ -459,7 +458,7 @@ class BlitManager:
             box = a.get_window_extent(renderer)
             if any(box.overlaps(r) for r in group.values()):
                 return None
-        return group
+        return group, now
 
     def _redraw_axes(self, group: dict) -> None:
         """Paint each region with the figure's face, then draw its axes (in the figure's
@@ -503,26 +502,27 @@ class BlitManager:
     def update(self, full: bool = False) -> str:
         """Show the current state of the artists; returns 'blit', 'axes' (some axes
         redrawn, then a blit) or 'full'."""
-        group, self._want_extents = {}, False
+        redraw, self._want_extents = ({}, {}), False
         if not full and self._background is not None:
             changed = self._changed_axes()
             if changed and not self._extents:  # a full draw, which records the regions
                 changed, self._want_extents = None, True
-            group = None if changed is None else (
-                self._axes_to_redraw(changed) if changed else {})
-        if full or self._background is None or group is None:
+            redraw = None if changed is None else (
+                self._axes_to_redraw(changed) if changed else ({}, {}))
+        if full or self._background is None or redraw is None:
             if self.full_draw == "draw_idle" and not self._drawn:
                 self.canvas.draw_idle()
             else:
                 self.canvas.draw()
             self.full_draws += 1
             return "full"
+        group, now = redraw
         self.canvas.restore_region(self._background)
         if group:
             self._redraw_axes(group)
             self._background = self.canvas.copy_from_bbox(self.figure.bbox)
             self._view = self._view_state()
-            self._extents.update(self._now)  # the regions now drawn
+            self._extents.update(now)  # the regions now drawn
         self._draw_animated()
         self.canvas.blit(self.figure.bbox)
         self.figure.stale = False  # shown (see _on_draw)
