@@ -155,8 +155,14 @@ def _drag_text(e: dict) -> str:
         return ""
     if d.get("settle_ms") is None:
         return f"; drag '{d['control']}': did not settle ({d.get('why', '')})"
-    return (f"; drag '{d['control']}' to {d['final']}: settled {d['settle_ms']:.0f} ms "
+    text = (f"; drag '{d['control']}' to {d['final']}: settled {d['settle_ms']:.0f} ms "
             f"after release")
+    if "updates" in d:  # counted in the kernel: Explorer.updates, Explorer.timings
+        last = d["last_update_ms"]
+        text += (f" ({d['updates']} updates, {d['after_release']} after release; the last "
+                 f"took {last.get('compute', 0):.0f} ms compute + "
+                 f"{last.get('apply', 0) + last.get('draw', 0):.0f} ms drawing)")
+    return text
 
 
 REPORT = Report()

@@ -283,6 +283,14 @@ KERNEL_CONTROLS = (
     "if isinstance(ex, __import__('flightdyn').explorers.Explorer) "
     "for name, w in ex.controls.items()})"
 )
+# Each explorer's update count and last update's timings [ms] in the kernel, as JSON
+# {id: [updates, {compute, apply, draw}]} (public: Explorer.updates, Explorer.timings):
+# before and after a drag, how many updates it took and how many came after the release.
+KERNEL_UPDATES = (
+    "__import__('json').dumps({str(id(ex)): [ex.updates, {k: round(v * 1e3, 1) "
+    "for k, v in ex.timings.items()}] for ex in list(globals().values()) "
+    "if isinstance(ex, __import__('flightdyn').explorers.Explorer)})"
+)
 JS_KERNEL_EXPR = """async (expr) => {
   const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
   const f = k.requestExecute({code: '', silent: true, store_history: false,
@@ -423,6 +431,14 @@ class Page:
         if text.startswith("ERROR"):
             raise AssertionError(f"asking the kernel for the controls: {text}")
         return json.loads(ast.literal_eval(text))
+
+    def kernel_updates(self) -> dict:
+        """{explorer id: [updates, last timings]} in the kernel (KERNEL_UPDATES)."""
+        text = self.page.evaluate(JS_KERNEL_EXPR, KERNEL_UPDATES)
+        try:
+            return json.loads(ast.literal_eval(text))
+        except (ValueError, SyntaxError):
+            return {}
 
     def kernel_controls(self):
         """{model id: [control name, repr(value)]} from the kernel (see KERNEL_CONTROLS),
@@ -836,6 +852,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         y = hb["y"] + hb["height"] / 2
         x0, x1 = tb["x"] - 4, tb["x"] + tb["width"] + 4
         ex.wait_quiet(QUIET_MS, 5.0)  # the last key move drawn, the kernel idle
+        counts = [nb.kernel_updates()]
         page.mouse.move(hb["x"] + hb["width"] / 2, y)
         page.mouse.down()
         page.mouse.move(x0, y, steps=4)
@@ -848,6 +865,7 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         drag_s = time.perf_counter() - t_start
         page.mouse.up()
         t_release = time.perf_counter()
+        counts.append(nb.kernel_updates())  # queued behind the update in flight, if any
         final = readout.inner_text().strip()
         d = {"control": name, "final": final, "drag_s": round(drag_s, 2), "settle_ms": None}
         entry["drag"] = d
@@ -881,6 +899,13 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
                         if not named else f"figure still changing after {SETTLE_GUARD_S:.0f} s")
             problems.append(f"{label}: drag of '{name}' to {final}: {d['why']}")
         nb.wait_idle(timeout=30, quiet=2)
+        counts.append(nb.kernel_updates())
+        moved = [k for k, v in counts[2].items() if k in counts[0] and v[0] > counts[0][k][0]]
+        if len(moved) == 1:  # the explorer dragged: its updates during and after the drag
+            k = moved[0]
+            d["updates"] = counts[2][k][0] - counts[0][k][0]
+            d["after_release"] = counts[2][k][0] - counts[1].get(k, counts[0][k])[0]
+            d["last_update_ms"] = counts[2][k][1]
 
     def pick_other(name, select) -> None:
         """Choose the next option of a Dropdown: the figure (or at least the box) must change."""
