@@ -108,6 +108,20 @@ JS_STATE = """(path) => {
   };
 }"""
 
+# JS_STATE polled in the page every 50 ms until the kernel was idle with no cell pending
+# ``quiet`` times in a row (``calm``), it died, or ``timeout`` [ms] passed.
+JS_WAIT_IDLE = ("async ([path, quiet, timeout]) => {\n  const state = " + JS_STATE + """;
+  const t0 = performance.now();
+  for (let calm = 0; ;) {
+    const s = state(path);
+    if (s.status === 'dead' || s.status === 'unknown') return s;
+    calm = s.status === 'idle' && !s.pending ? calm + 1 : 0;
+    s.calm = calm >= quiet;
+    if (s.calm || performance.now() - t0 > timeout) return s;
+    await new Promise(done => setTimeout(done, 50));
+  }
+}""")
+
 JS_CELLS = """() => {
   const w = window.jupyterapp.shell.currentWidget;
   const cells = w.content.model.cells, out = [];
@@ -213,52 +227,120 @@ JS_BOX_NEED = """(el) => {
 # whose load event is its frame. Installed on the box before each move (idempotent).
 # ``key``/``keyFrame``: the first keydown after ``arm`` and the first frame after it;
 # ``up``: the last mouseup (a drag's release). Times are performance.now() [ms].
-JS_FRAMES = """(box, arm) => {
-  let st = window.__flightdynFrames;
-  if (!st) {
-    st = window.__flightdynFrames = {n: 0, last: -1e9, key: null, keyFrame: null, up: null};
-    document.addEventListener('keydown', e => { if (st.key === null) st.key = e.timeStamp; },
-                              true);
-    document.addEventListener('pointerup', e => { st.up = e.timeStamp; }, true);
-  }
-  const frame = () => {
-    const t = performance.now();
-    st.n += 1;
-    st.last = t;
-    if (st.key !== null && st.keyFrame === null) st.keyFrame = t;
-  };
-  let hooked = 0;
-  for (const c of box.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')) {
-    const g = c.getContext('2d');
-    if (!g) continue;
-    hooked += 1;
-    if (g.__flightdynDrawImage) continue;
-    g.__flightdynDrawImage = g.drawImage;
-    g.drawImage = function (...args) { frame(); return g.__flightdynDrawImage.apply(this, args); };
-  }
-  const img = (el) => {
-    if (el.complete && el.naturalWidth) frame();
-    else el.addEventListener('load', frame, {once: true});
-  };
-  if (!box.__flightdynObserver) {
-    box.__flightdynObserver = new MutationObserver(records => {
-      for (const r of records) {
-        if (r.type === 'attributes' && r.target.tagName === 'IMG') img(r.target);
-        for (const el of r.addedNodes || []) {
-          if (el.tagName === 'IMG') img(el);
-          else if (el.querySelectorAll) el.querySelectorAll('img').forEach(img);
+# The counting function is defined once as window.__flightdynFrameInfo, so that the
+# waits below can poll it inside the page: one round trip a wait, not one a poll.
+JS_FRAME_INFO = """
+  if (!window.__flightdynFrameInfo) window.__flightdynFrameInfo = (box, arm) => {
+    let st = window.__flightdynFrames;
+    if (!st) {
+      st = window.__flightdynFrames = {n: 0, last: -1e9, key: null, keyFrame: null, up: null};
+      document.addEventListener('keydown', e => { if (st.key === null) st.key = e.timeStamp; },
+                                true);
+      document.addEventListener('pointerup', e => { st.up = e.timeStamp; }, true);
+    }
+    const frame = () => {
+      const t = performance.now();
+      st.n += 1;
+      st.last = t;
+      if (st.key !== null && st.keyFrame === null) st.keyFrame = t;
+    };
+    let hooked = 0;
+    for (const c of box.querySelectorAll('.jupyter-matplotlib-canvas-div canvas')) {
+      const g = c.getContext('2d');
+      if (!g) continue;
+      hooked += 1;
+      if (g.__flightdynDrawImage) continue;
+      g.__flightdynDrawImage = g.drawImage;
+      g.drawImage = function (...args) {
+        frame();
+        return g.__flightdynDrawImage.apply(this, args);
+      };
+    }
+    const img = (el) => {
+      if (el.complete && el.naturalWidth) frame();
+      else el.addEventListener('load', frame, {once: true});
+    };
+    if (!box.__flightdynObserver) {
+      box.__flightdynObserver = new MutationObserver(records => {
+        for (const r of records) {
+          if (r.type === 'attributes' && r.target.tagName === 'IMG') img(r.target);
+          for (const el of r.addedNodes || []) {
+            if (el.tagName === 'IMG') img(el);
+            else if (el.querySelectorAll) el.querySelectorAll('img').forEach(img);
+          }
         }
-      }
-    });
-    box.__flightdynObserver.observe(box, {childList: true, subtree: true, attributes: true,
-                                          attributeFilter: ['src']});
+      });
+      box.__flightdynObserver.observe(box, {childList: true, subtree: true, attributes: true,
+                                            attributeFilter: ['src']});
+    }
+    hooked += box.querySelectorAll('.widget-output img').length;
+    if (arm) { st.key = null; st.keyFrame = null; }
+    const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+    const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
+    return {n: st.n, last: st.last, now: performance.now(), hooked, key: st.key,
+            keyFrame: st.keyFrame, up: st.up, kernel: k ? k.status : 'none',
+            connected: box.isConnected};
+  };
+"""
+JS_FRAMES = "(box, arm) => {" + JS_FRAME_INFO + "return window.__flightdynFrameInfo(box, arm); }"
+
+# Waits inside the page, polling the counter every 20 ms: until the kernel is idle and no
+# frame came for ``quiet`` ms (or ``timeout`` ms passed; ``calm`` says which) ...
+JS_WAIT_QUIET = ("async (box, [quiet, timeout]) => {" + JS_FRAME_INFO + """
+  const t0 = performance.now();
+  for (;;) {
+    const f = window.__flightdynFrameInfo(box, false);
+    f.calm = f.now - f.last >= quiet && (f.kernel === 'idle' || f.kernel === 'none');
+    if (f.calm || f.now - t0 > timeout) return f;
+    await new Promise(done => setTimeout(done, 20));
   }
-  hooked += box.querySelectorAll('.widget-output img').length;
-  if (arm) { st.key = null; st.keyFrame = null; }
-  const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
-  const k = w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel;
-  return {n: st.n, last: st.last, now: performance.now(), hooked, key: st.key,
-          keyFrame: st.keyFrame, up: st.up, kernel: k ? k.status : 'none'};
+}""")
+
+# ... and, after a drag, until besides that the status line names the readout's final
+# value (``named``; a box without a status line: at once) and the release was seen.
+JS_WAIT_SETTLED = ("async (box, [final, quiet, timeout]) => {" + JS_FRAME_INFO + """
+  const t0 = performance.now(), plain = (s) => s.replace(/\\u2212/g, '-');
+  for (;;) {
+    const f = window.__flightdynFrameInfo(box, false);
+    const status = box.querySelector('.flightdyn-status');
+    f.named = !status || plain(status.innerText).includes(plain(final));
+    f.calm = f.named && f.up !== null && f.kernel === 'idle' && f.now - f.last >= quiet;
+    if (f.calm || f.now - t0 > timeout) return f;
+    await new Promise(done => setTimeout(done, 20));
+  }
+}""")
+
+# Page-coordinate boxes of an explorer's figures (ipympl canvases, else the inline
+# figure's Output), each scrolled into the notebook's view first if it is not wholly in
+# it, then three animation frames for the layout: one round trip for what took a
+# scroll_into_view_if_needed and a bounding_box per figure.
+JS_CLIPS = """async (box) => {
+  let figs = [...box.querySelectorAll('.jupyter-matplotlib-canvas-container')];
+  if (!figs.length) figs = [...box.querySelectorAll('.widget-output')];
+  const sc = box.closest('.jp-WindowedPanel-outer') || box.closest('.jp-Notebook');
+  const view = () => {
+    const v = sc ? sc.getBoundingClientRect() : {top: 0, left: 0, bottom: innerHeight,
+                                                 right: innerWidth};
+    return {top: Math.max(v.top, 0), left: Math.max(v.left, 0),
+            bottom: Math.min(v.bottom, innerHeight), right: Math.min(v.right, innerWidth)};
+  };
+  let scrolled = false;
+  for (const f of figs) {
+    const r = f.getBoundingClientRect(), v = view();
+    if (r.top < v.top || r.bottom > v.bottom || r.left < v.left || r.right > v.right) {
+      f.scrollIntoView({block: 'nearest', inline: 'nearest'});
+      scrolled = true;
+    }
+  }
+  if (scrolled) await new Promise(done => {
+    let n = 3;
+    const next = () => (--n ? requestAnimationFrame(next) : done(true));
+    requestAnimationFrame(next);
+  });
+  return {connected: box.isConnected,
+          clips: figs.map(f => f.getBoundingClientRect())
+                     .filter(r => r.width >= 1 && r.height >= 1)
+                     .map(r => ({x: r.x, y: r.y, width: r.width, height: r.height}))};
 }"""
 QUIET_MS = 150.0  # no frame for this long (and the kernel idle): the figure is stable
 SETTLE_QUIET_MS = 300.0  # after a drag: settled = no frame for this long, kernel idle
@@ -400,16 +482,13 @@ class Page:
         return self.page.evaluate(JS_STATE, self.path)
 
     def wait_idle(self, timeout: float = 60.0, quiet: int = 3) -> None:
-        """Kernel idle and no cell pending ('[*]'), ``quiet`` polls in a row, 50 ms apart."""
-        deadline, calm = time.monotonic() + timeout, 0
-        while calm < quiet:
-            s = self.state()
-            if s.get("status") in ("dead", "unknown"):
-                raise AssertionError(f"kernel {s['status']} while running {self.path}")
-            calm = calm + 1 if s.get("status") == "idle" and not s.get("pending") else 0
-            if time.monotonic() > deadline:
-                raise AssertionError(f"kernel not idle after {timeout:.0f} s: {s}")
-            time.sleep(0.05)
+        """Kernel idle and no cell pending ('[*]'), ``quiet`` polls in a row, 50 ms apart
+        (polled in the page, JS_WAIT_IDLE: one round trip)."""
+        s = self.page.evaluate(JS_WAIT_IDLE, [self.path, quiet, timeout * 1000.0])
+        if s.get("status") in ("dead", "unknown"):
+            raise AssertionError(f"kernel {s['status']} while running {self.path}")
+        if not s.get("calm"):
+            raise AssertionError(f"kernel not idle after {timeout:.0f} s: {s}")
 
     def wait_run_started(self, timeout: float = 90.0) -> float:
         """Wait until JS_AUTORUN clicked Run All; the page's time to get there [s]."""
@@ -483,6 +562,14 @@ class Explorer:
         self.index = index  # 1-based
         self.cell = cell
         self.frames_before: int | None = None  # the page's frame count at wait_stable
+        self._element = None  # the box's element, resolved once (see element())
+
+    def element(self):
+        """The box's DOM element: a locator is resolved again on every call (tens of ms
+        here), a handle once (:meth:`_evaluate` resolves it again if the node went away)."""
+        if self._element is None:
+            self._element = self.box.element_handle()
+        return self._element
 
     def show(self) -> None:
         """Scroll the explorer's cell into view (the notebook's API), then the box."""
@@ -527,13 +614,6 @@ class Explorer:
         """(name, <input type=checkbox>) for each Checkbox in the box (e.g. 'levels')."""
         return self._named(".widget-checkbox", "input", "checkbox")
 
-    def figures(self):
-        figs = self.box.locator(".jupyter-matplotlib-canvas-container")
-        if figs.count():
-            return figs
-        # an inline figure in an Output widget (the interact baseline)
-        return self.box.locator(".widget-output")
-
     def whole(self, path: Path) -> bytes:
         """Screenshot of the whole box, growing the viewport for a moment if it is taller or
         wider than the notebook's visible area (an element screenshot is clipped to it)."""
@@ -557,16 +637,8 @@ class Explorer:
                 self.page.evaluate(JS_LAID_OUT)
 
     def clips(self) -> list[dict]:
-        """Page-coordinate clips of the explorer's figures, scrolled into view."""
-        figs = self.figures()
-        out = []
-        for i in range(figs.count()):
-            fig = figs.nth(i)
-            fig.scroll_into_view_if_needed()
-            bb = fig.bounding_box()
-            if bb and bb["width"] >= 1 and bb["height"] >= 1:
-                out.append(bb)
-        return out
+        """Page-coordinate clips of the explorer's figures, scrolled into view (JS_CLIPS)."""
+        return self._evaluate(JS_CLIPS)["clips"]
 
     def shots(self, clips: list[dict]) -> tuple[bytes, ...]:
         return tuple(self.page.screenshot(clip=c) for c in clips)
@@ -574,18 +646,26 @@ class Explorer:
     def frames(self, arm: bool = False) -> dict:
         """The page's frame counter for this box (see JS_FRAMES); ``arm``: time the next
         keydown -> frame."""
-        return self.box.evaluate(JS_FRAMES, arm)
+        return self._evaluate(JS_FRAMES, arm)
+
+    def _evaluate(self, script: str, arg=None):
+        """``script(box element, arg)`` in the page; its result says whether the element
+        is still in the document (``connected``): if not, once more on the new one."""
+        f = self.element().evaluate(script, arg)
+        if not f["connected"]:  # the node went away meanwhile: count on the new one
+            self._element = None
+            f = self.element().evaluate(script, arg)
+        return f
 
     def wait_quiet(self, quiet_ms: float, timeout: float) -> dict:
-        """Wait until the kernel is idle and no frame was drawn for ``quiet_ms``."""
-        deadline = time.monotonic() + timeout
-        while True:
-            f = self.frames()
-            calm = f["now"] - f["last"] >= quiet_ms and f["kernel"] in ("idle", "none")
-            if calm or time.monotonic() > deadline:
-                f["calm"] = calm
-                return f
-            time.sleep(0.03)
+        """Wait until the kernel is idle and no frame was drawn for ``quiet_ms`` (polled
+        in the page, JS_WAIT_QUIET); ``calm`` is False if ``timeout`` [s] ran out first."""
+        return self._evaluate(JS_WAIT_QUIET, [quiet_ms, timeout * 1000.0])
+
+    def wait_settled(self, final: str, quiet_ms: float, timeout: float) -> dict:
+        """After a drag: wait until the status line names ``final``, the kernel is idle and
+        no frame came for ``quiet_ms`` (JS_WAIT_SETTLED); ``calm``/``named`` as found."""
+        return self._evaluate(JS_WAIT_SETTLED, [final, quiet_ms, timeout * 1000.0])
 
     def wait_stable(self, clips, timeout: float = 5.0) -> tuple[bytes, ...]:
         """Screenshots of the figures once they stopped changing: no frame drawn for
@@ -869,31 +949,34 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         final = readout.inner_text().strip()
         d = {"control": name, "final": final, "drag_s": round(drag_s, 2), "settle_ms": None}
         entry["drag"] = d
-        last, t_change, same, named = None, t_release, 0, not status.count()
-        while time.perf_counter() < t_release + SETTLE_GUARD_S:
-            if status.count():
-                named = final.replace("\u2212", "-") in status.inner_text().replace("\u2212", "-")
-            f = ex.frames()
-            if f["hooked"] and f["up"] is not None:
-                # frames counted in the page: settled = the kernel idle (a busy kernel still
-                # has queued values to draw) and no frame for SETTLE_QUIET_MS; the settle
-                # time is release -> the last frame
-                if named and f["kernel"] == "idle" and f["now"] - f["last"] >= SETTLE_QUIET_MS:
-                    d["settle_ms"] = round(max(0.0, f["last"] - f["up"]), 1)
+        named = not status.count()
+        if ex.frames()["hooked"]:
+            # frames counted in the page: settled = the status line names the final value,
+            # the kernel idle (a busy kernel still has queued values to draw) and no frame
+            # for SETTLE_QUIET_MS, polled in the page; the settle time is release -> the
+            # last frame
+            left = t_release + SETTLE_GUARD_S - time.perf_counter()
+            f = ex.wait_settled(final, SETTLE_QUIET_MS, max(left, 0.0))
+            named = f["named"]
+            if f["calm"]:
+                d["settle_ms"] = round(max(0.0, f["last"] - f["up"]), 1)
+        else:
+            last, t_change, same = None, t_release, 0
+            while time.perf_counter() < t_release + SETTLE_GUARD_S:
+                if status.count():
+                    named = (final.replace("\u2212", "-")
+                             in status.inner_text().replace("\u2212", "-"))
+                shot = ex.shots(clips)
+                t = time.perf_counter()
+                if shot != last:
+                    last, t_change, same = shot, t, 0
+                else:
+                    same += 1
+                # the kernel idle too: a busy kernel still has queued values to draw
+                if named and same >= SETTLE_QUIET_SHOTS and nb.state().get("status") == "idle":
+                    d["settle_ms"] = round((t_change - t_release) * 1000.0, 1)
                     break
-                time.sleep(0.05)
-                continue
-            shot = ex.shots(clips)
-            t = time.perf_counter()
-            if shot != last:
-                last, t_change, same = shot, t, 0
-            else:
-                same += 1
-            # the kernel idle too: a busy kernel still has queued values to draw
-            if named and same >= SETTLE_QUIET_SHOTS and nb.state().get("status") == "idle":
-                d["settle_ms"] = round((t_change - t_release) * 1000.0, 1)
-                break
-            time.sleep(0.02)
+                time.sleep(0.02)
         if d["settle_ms"] is None:
             d["why"] = (f"status line {status.inner_text()!r} never named {final!r}"
                         if not named else f"figure still changing after {SETTLE_GUARD_S:.0f} s")
@@ -918,14 +1001,16 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         select.scroll_into_view_if_needed()
         clips = ex.clips()
         before = ex.wait_stable(clips)
-        box_before = ex.box.screenshot()
+        # the rest of the box by its text (status line, mode table, readouts): only
+        # looked at if the figure did not change
+        box_before = ex.box.inner_text()
         t0 = time.perf_counter()
         select.select_option(new)
         ms, _ = ex.wait_changed(clips, before, t0)
         nb.wait_idle(timeout=30, quiet=2)
         if ms is None:
             ex.wait_stable(ex.clips())
-            if ex.box.screenshot() == box_before:
+            if ex.box.inner_text() == box_before:
                 problems.append(f"{label}: choosing {new!r} in '{name}' changed nothing")
             else:
                 report.notes.append(f"{label}: '{name}' = {new!r} changed the box, not the figure")
