@@ -98,8 +98,7 @@ def _redraw_keeping_regions(ex):
     """A full draw that records the axes' regions, as the BlitManager's own full draw
     after limits moved does (a plain one forgets them: the next limit change would be a
     full draw instead of a redraw of the moved axes)."""
-    ex._blit._want_extents = True
-    ex.figure.canvas.draw()
+    ex.blit_manager.draw(record_regions=True)
 
 
 def bench(label, make, control, values, rounds):

@@ -200,7 +200,7 @@ def test_smd_controls_css_and_display(smd):
     view = bundle["application/vnd.jupyter.widget-view+json"]
     assert view["model_id"] == smd.widget.model_id and view["version_major"] == 2
     assert bundle["text/plain"].startswith("<SpringMassDamperExplorer: zeta = 0.30")
-    assert smd.backend == "image" and smd._view.value[:4] == b"\x89PNG"
+    assert smd.backend == "image" and smd.view.value[:4] == b"\x89PNG"
 
 
 @pytest.mark.parametrize("zeta", [0.7, 1.0, 2.0, 0.0])
@@ -253,10 +253,10 @@ def test_smd_off_grid_and_out_of_range_values_are_refused(smd):
 
 def test_smd_slider_moves_are_blitted(smd):
     smd.controls["zeta"].value = 0.30
-    blits = smd._blit.blits
-    png = smd._view.value
+    blits = smd.blit_manager.blits
+    png = smd.view.value
     smd.controls["zeta"].value = 0.31
-    assert smd._blit.blits == blits + 1 and smd._view.value != png
+    assert smd.blit_manager.blits == blits + 1 and smd.view.value != png
 
 
 @pytest.mark.parametrize("make, name, at_least", [
@@ -272,7 +272,7 @@ def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name, at_leas
     that state, and the Image widget is sent those pixels."""
     ex = make()
     try:
-        bm, canvas, slider = ex._blit, ex.figure.canvas, ex.controls[name]
+        bm, canvas, slider = ex.blit_manager, ex.figure.canvas, ex.controls[name]
         values = _values(slider) if hasattr(slider, "options") else list(
             np.linspace(slider.min, slider.max, 41))
         for v in values[:: max(1, len(values) // 24)] + values[-1:]:
@@ -282,9 +282,8 @@ def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name, at_leas
             if bm.axes_draws == n:
                 continue
             shown = np.asarray(canvas.buffer_rgba()).copy()
-            assert ex._view.value == plotting.canvas_png(canvas)
-            bm._want_extents = True  # keep the regions for the next move
-            canvas.draw()
+            assert ex.view.value == plotting.canvas_png(canvas)
+            bm.draw(record_regions=True)  # keeps the regions for the next move
             np.testing.assert_array_equal(shown, np.asarray(canvas.buffer_rgba()),
                                           err_msg=f"{name} = {v}")
         assert bm.axes_draws >= at_least, "too few updates redrew only the moved axes"
@@ -546,7 +545,7 @@ canvas = ex.figure.canvas
 assert ex.backend == "ipympl" and isinstance(canvas, Canvas)
 assert canvas in ex.widget.children, "the canvas widget is in the box"
 assert canvas.header_visible is False and canvas.resizable is False
-assert ex._blit.full_draws == 1 and ex._blit.blits == 0   # a draw_idle request
+assert ex.blit_manager.full_draws == 1 and ex.blit_manager.blits == 0   # a draw_idle request
 canvas.draw()                                             # the front end's draw
 requests = []
 canvas.draw_idle = lambda *a, **k: requests.append(1)
@@ -554,7 +553,7 @@ canvas.draw()
 assert not requests, f"a draw requested {len(requests)} more draws (draw -> draw_idle loop)"
 assert not ex.figure.stale, "drawn: pyplot's post-execute draw_all must not redraw it"
 ex.controls["zeta"].value = 0.5
-assert ex._blit.blits == 1, "a slider move blits"
+assert ex.blit_manager.blits == 1, "a slider move blits"
 draws = []
 canvas.mpl_connect("draw_event", lambda event: draws.append(1))
 assert ex.redraw(full=True) == "full" and draws == [1], "drawn once the canvas has drawn"
@@ -588,7 +587,7 @@ def test_changes_in_a_running_event_loop_are_coalesced(smd):
             smd.controls["zeta"].value = z
         assert smd.updates == before  # pending, not computed yet
         await asyncio.sleep(0)  # the loop runs the scheduled update
-        assert smd.updates == before + 1 and smd._state.params.zeta == 0.43
+        assert smd.updates == before + 1 and smd.state.params.zeta == 0.43
         smd.controls["zeta"].value = 0.5
         assert "zeta = 0.50" in smd.summary()  # flushed by reading it
         assert smd.updates == before + 2
@@ -650,9 +649,9 @@ def _check_toggle(ex, regions, ax):
     assert all(r.ax is a for r, a in zip(regions, ax))
     assert not any(r.visible for r in regions)  # off by default
     assert "flightdyn-control-levels" in _classes(ex.controls["levels"])
-    full, blits = ex._blit.full_draws, ex._blit.blits
+    full, blits = ex.blit_manager.full_draws, ex.blit_manager.blits
     ex.controls["levels"].value = True  # static artists: a full redraw, not a blit
-    assert (ex._blit.full_draws, ex._blit.blits) == (full + 1, blits)
+    assert (ex.blit_manager.full_draws, ex.blit_manager.blits) == (full + 1, blits)
     assert all(r.visible for r in regions) and ex.state.params.levels is True
     assert all(all(p.get_visible() for p in r.artists) for r in regions)
     ex.controls["levels"].value = False
@@ -674,9 +673,9 @@ def test_longitudinal_level_regions_toggle_and_follow_the_condition(b747):
                    for a, b in zip(before, _region_xy(ex.regions)))
         assert ex.regions.visible  # still on after the condition change
         # a slider move with the regions on keeps blitting (regions are static)
-        blits = ex._blit.blits
+        blits = ex.blit_manager.blits
         ex.controls["static_margin"].value = 0.1
-        assert ex._blit.blits == blits + 1
+        assert ex.blit_manager.blits == blits + 1
     finally:
         ex.close()
 

@@ -59,11 +59,11 @@ def test_widget_time_steps_blit_and_move_the_symbol(fc2):
         assert len(time.options) == N_FRAMES and ex.play.max == N_FRAMES - 1
         assert ex.play_link.source == (ex.play, "value")
         assert ex.play_link.target == (time, "index")
-        full0, blits0 = ex._blit.full_draws, ex._blit.blits
-        png = ex._view.value
+        full0, blits0 = ex.blit_manager.full_draws, ex.blit_manager.blits
+        png = ex.view.value
         time.value = time.options[60][1]
-        assert ex._blit.full_draws == full0  # only the animated artists were redrawn
-        assert ex._blit.blits == blits0 + 1 and ex._view.value != png
+        assert ex.blit_manager.full_draws == full0  # only the animated artists were redrawn
+        assert ex.blit_manager.blits == blits0 + 1 and ex.view.value != png
         fp, view = ex.state.path, ex.plot.views[0]
         X = np.column_stack([view.outline, np.ones(len(view.outline))])
         M = np.linalg.lstsq(X, view.marker.get_xy()[:len(view.outline)], rcond=None)[0]
@@ -75,7 +75,7 @@ def test_widget_time_steps_blit_and_move_the_symbol(fc2):
         assert ex.controls["time"].value == 0.0
         assert ex.state.path.t[-1] < 30.0
         assert ex.controls["exaggeration"].value == ex.plot.exaggeration
-        assert ex._blit.full_draws > full0
+        assert ex.blit_manager.full_draws > full0
         ex.controls["exaggeration"].value = 200.0
         assert ex.plot.views[0].ax.get_aspect() == 200.0
         assert "\u00d7200" in ex.plot.views[0].ax.get_ylabel()

@@ -20,13 +20,18 @@ def _rc():
 @pytest.fixture(autouse=True)
 def _no_global_state():
     """No pyplot figure is created and no rcParam changes, in any test of this file."""
-    from matplotlib._pylab_helpers import Gcf
-
     before = _rc()
-    nums = list(Gcf.figs)
+    nums = _pyplot_figures()
     yield
-    assert list(Gcf.figs) == nums
+    assert _pyplot_figures() == nums
     assert _rc() == before
+
+
+def _pyplot_figures() -> list:
+    """pyplot's figure numbers (public ``pyplot.get_fignums``); none while this process
+    has not imported pyplot, which is not imported here for the asking."""
+    plt = sys.modules.get("matplotlib.pyplot")
+    return plt.get_fignums() if plt is not None else []
 
 
 def test_import_changes_no_rcparams_and_loads_no_pyplot():
@@ -334,11 +339,16 @@ def _two_panels(lon, **fig_kw):
     return t, x, fig, panels, bm
 
 
-def _full_draw_pixels(fig):
+def _full_draw_pixels(fig, bm=None):
     """The pixels of a plain full draw of ``fig`` as it is now (on a copy of its canvas
     buffer after canvas.draw(), which the BlitManager's draw_event handler leaves alone
-    apart from drawing the animated artists on top, as a full update does)."""
-    fig.canvas.draw()
+    apart from drawing the animated artists on top, as a full update does). With ``bm``
+    the draw is its ``draw(record_regions=True)``: the regions stay recorded, so the
+    check changes nothing for the next update."""
+    if bm is not None:
+        bm.draw(record_regions=True)
+    else:
+        fig.canvas.draw()
     return np.asarray(fig.canvas.buffer_rgba()).copy()
 
 
@@ -358,13 +368,12 @@ def test_blit_manager_redraws_only_the_axes_whose_limits_moved(lon):
         assert panels[1].axes[0].get_ylim() == y0
         assert bm.update() == "axes"
         shown = np.asarray(fig.canvas.buffer_rgba()).copy()
-        bm._want_extents = True  # the check's own full draw keeps the regions recorded
-        np.testing.assert_array_equal(shown, _full_draw_pixels(fig), err_msg=f"x {scale}")
+        # the check's own full draw keeps the regions recorded
+        np.testing.assert_array_equal(shown, _full_draw_pixels(fig, bm), err_msg=f"x {scale}")
         panels[1].update((t, 0.9 * x[:, 2:]))  # data only: a blit over the new background
         assert bm.update() == "blit"
         shown = np.asarray(fig.canvas.buffer_rgba()).copy()
-        bm._want_extents = True
-        np.testing.assert_array_equal(shown, _full_draw_pixels(fig))
+        np.testing.assert_array_equal(shown, _full_draw_pixels(fig, bm))
     assert (bm.axes_draws, bm.blits) == (3, 3)
 
 

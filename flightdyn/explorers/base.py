@@ -152,8 +152,8 @@ class Explorer(abc.ABC):
     :attr:`redraw_when` changed between the two states (or BlitManager finds that axes
     limits moved), else the plots' ``animated`` artists. Reading ``state``/``summary()``
     runs a pending update (``flush()``). An ``InputError`` from ``compute`` goes to the
-    status line and ``last_error``. Also: ``controls``, ``figure``, ``widget``,
-    ``backend`` ('ipympl' or 'image'), ``timings`` [s], ``updates``.
+    status line and ``last_error``. Also: ``controls``, ``figure``, ``view`` (its widget),
+    ``widget``, ``blit_manager``, ``backend`` ('ipympl'/'image'), ``timings`` [s], ``updates``.
     """
 
     title = "explorer"
@@ -163,12 +163,12 @@ class Explorer(abc.ABC):
 
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
-        self.figure, self._view, self.backend = _make_view(figsize, backend)
+        self.figure, self.view, self.backend = _make_view(figsize, backend)
         self.controls, self.plots = {}, []
         # _pending: a control changed since the last update; _quiet: resets under way
         self._state, self._pending, self._scheduled, self._quiet = None, False, False, False
         self.timings, self.updates = {"compute": 0.0, "apply": 0.0, "draw": 0.0}, 0
-        self.last_error, self._blit, self.widget = None, None, None
+        self.last_error, self.blit_manager, self.widget = None, None, None
         self._lock = threading.RLock()
         self.status = W.HTML(value="")
         self.status.add_class("flightdyn-status")
@@ -202,9 +202,9 @@ class Explorer(abc.ABC):
         self.plots = list(self.build(self.figure, state))
         animated = [a for p in self.plots for a in p.animated]
         draw = "draw_idle" if self.backend == "ipympl" else "draw"
-        self._blit = plotting.BlitManager(self.figure.canvas, animated, full_draw=draw)
+        self.blit_manager = plotting.BlitManager(self.figure.canvas, animated, full_draw=draw)
         boxes = [r if isinstance(r, W.Widget) else W.HBox(list(r)) for r in rows]
-        self.widget = W.VBox([*boxes, self.status, self._view, self.mode_table, *extra])
+        self.widget = W.VBox([*boxes, self.status, self.view, self.mode_table, *extra])
         self.widget.add_class("flightdyn-explorer")
         for w in self.controls.values():
             w.observe(self._on_change, names="value")
@@ -305,9 +305,9 @@ class Explorer(abc.ABC):
     def redraw(self, full: bool = False) -> str:
         """Blit ('blit'; 'axes': moved axes redrawn first) or redraw all ('full')."""
         with self._lock:
-            how = self._blit.update(full)
+            how = self.blit_manager.update(full)
             if self.backend == "image":
-                self._view.value = plotting.canvas_png(self.figure.canvas)
+                self.view.value = plotting.canvas_png(self.figure.canvas)
             return how
 
     # -- outputs
@@ -322,8 +322,8 @@ class Explorer(abc.ABC):
 
     def close(self) -> None:
         """Close the widgets and release the figure."""
-        self._blit.disconnect()
-        for w in [*self.controls.values(), *self.widget.children, self._view, self.widget]:
+        self.blit_manager.disconnect()
+        for w in [*self.controls.values(), *self.widget.children, self.view, self.widget]:
             w.close()
         plotting.close_figure(self.figure, self.backend)
 

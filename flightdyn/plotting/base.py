@@ -393,6 +393,18 @@ class BlitManager:
             a.set_animated(False)
         self._background = None
 
+    def draw(self, record_regions: bool = False) -> None:
+        """A full draw now (``canvas.draw()``), as :meth:`update` does when it must.
+
+        ``record_regions``: also record each axes' region, as the full draw of the first
+        rescale after any other full draw does, so that the next rescale redraws only the
+        moved axes (a plain full draw forgets the regions: the next rescale is a full draw
+        that records them). For a check that compares an update with a full draw of the
+        same state without changing what the next update does.
+        """
+        self._want_extents = bool(record_regions)
+        self.canvas.draw()
+
     def _view_state(self) -> tuple:
         """(figure size and dpi, the axes, each axes' (limits, position, visibility;
         titles, axis labels and legend entries)): static text a plot may change (a
