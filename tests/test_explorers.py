@@ -265,6 +265,9 @@ def test_smd_slider_moves_are_blitted(smd):
     (lambda: explorers.control_inputs(backend="image"), "amplitude", 2),
     # condition 2: a locus legend changes with the response limits near C_n_beta = -0.03
     (lambda: explorers.lateral(backend="image"), "Cn_beta", 1),
+    # an exaggeration rescales the path view alone (the time histories stay)
+    (lambda: explorers.mode_animation(backend="image"), "exaggeration", 10),
+    (lambda: explorers.mode_animation(axis="lateral", backend="image"), "exaggeration", 10),
 ])
 def test_a_sweep_redraws_moved_axes_with_a_full_draws_pixels(make, name, at_least):
     """Across the whole slider range, every update that redraws only the axes whose

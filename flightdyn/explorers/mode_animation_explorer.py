@@ -122,10 +122,11 @@ class ModeShapeExplorer(AircraftExplorer):
     """
 
     title = "mode shape"
-    #: another path (mode or condition) or exaggeration redraws the whole figure (the
-    #: side view, which an exaggeration changes, is most of it: redrawing that axes alone
-    #: measured no faster than a full draw)
-    redraw_when = ("path", "exaggeration")
+    #: another path (mode or condition) redraws the whole figure; an exaggeration changes
+    #: the path view's limits and axis label, so BlitManager redraws that axes alone
+    #: (ipympl, one exaggeration sweep each: 63 against 73 ms a full draw, longitudinal;
+    #: 74 against 97 ms, lateral)
+    redraw_when = ("path",)
 
     def __init__(self, aircraft="b747", condition=None, axis: str = "longitudinal", mode=None,
                  *, exaggeration=None, backend: str = "auto"):

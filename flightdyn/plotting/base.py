@@ -353,7 +353,10 @@ class BlitManager:
     """
 
     #: Margin [px] around an axes' tight bounding box in the region redrawn with it
-    #: (antialiased edges reach about a pixel beyond the box).
+    #: (antialiased edges reach about a pixel beyond the box), to which half the widest
+    #: visible spine's stroke is added: a tight box holds a spine's path, not its stroke
+    #: (a side without labels ends at the spine, whose stroke then reached a pixel column
+    #: beyond the region, drawn twice: the mode animation's side view).
     PAD_PX = 1
 
     def __init__(self, canvas, artists=(), full_draw: str = "draw"):
@@ -431,12 +434,15 @@ class BlitManager:
 
     def _extent(self, ax, renderer) -> Bbox:
         """The region [px] of ``ax`` without its animated artists: its tight bounding
-        box (tick labels, titles, legend), padded by PAD_PX, on whole pixels."""
+        box (tick labels, titles, legend), padded by PAD_PX and half the widest spine's
+        stroke, on whole pixels."""
         static = [a for a in ax.get_children() if a.get_visible() and not a.get_animated()]
         bb = ax.get_tightbbox(renderer, bbox_extra_artists=static)
         if bb is None:  # an invisible axes: nothing drawn
             return Bbox.from_extents(0, 0, 0, 0)
-        p = self.PAD_PX
+        stroke = max((sp.get_linewidth() for sp in ax.spines.values() if sp.get_visible()),
+                     default=0.0) * self.figure.dpi / 72.0  # [pt] -> [px]
+        p = self.PAD_PX + math.ceil(stroke / 2.0)
         return Bbox.from_extents(math.floor(bb.x0) - p, math.floor(bb.y0) - p,
                                  math.ceil(bb.x1) + p, math.ceil(bb.y1) + p)
 
