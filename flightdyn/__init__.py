@@ -22,10 +22,12 @@ from .aircraft import (
 )
 from .approximations import (
     Approximation,
+    BairstowFactors,
     Comparison,
     ComparisonTable,
     approximation_table,
     bairstow,
+    bairstow_factors,
     compare,
     dutch_roll_approximation,
     lanchester_phugoid,
@@ -33,6 +35,7 @@ from .approximations import (
     roll_approximation,
     short_period_approximation,
     spiral_approximation,
+    spiral_boundary,
 )
 from .atmosphere import G0, Atmosphere, atmosphere
 from .control import (
@@ -191,7 +194,8 @@ __all__ = [
     "Approximation", "Comparison", "ComparisonTable", "short_period_approximation",
     "phugoid_approximation",
     "lanchester_phugoid", "roll_approximation", "spiral_approximation",
-    "dutch_roll_approximation", "bairstow", "compare", "approximation_table",
+    "dutch_roll_approximation", "bairstow", "BairstowFactors", "bairstow_factors",
+    "spiral_boundary", "compare", "approximation_table",
     # time responses and phasors
     "Response", "ModalExpansion", "free_response", "simulate", "forced_response",
     "step_input", "pulse_input", "doublet_input", "modal_expansion", "mode_initial_condition",

@@ -31,6 +31,9 @@ __all__ = [
     "spiral_approximation",
     "dutch_roll_approximation",
     "bairstow",
+    "BairstowFactors",
+    "bairstow_factors",
+    "spiral_boundary",
     "compare",
     "approximation_table",
     "ComparisonTable",
@@ -221,6 +224,156 @@ def dutch_roll_approximation(fc) -> Approximation:
     c2, c1, c0 = bairstow(a2, a1, a0)  # Eq. (5.119)
     approx = _from_quadratic("dutch roll", "5.113-5.121", c1 / c2, c0 / c2, A)  # (5.120)-(5.121)
     return approx
+
+
+@dataclass(frozen=True)
+class BairstowFactors:
+    """A cubic with one real root and one pair, as (lambda + r)(lambda^2 + b lambda + c).
+
+    With b = 2 zeta wn and c = wn^2 of the cubic's own pair, its coefficients are
+    a2 = r + b, a1 = c + r b, a0 = r c (Eq. 5.114), so Bairstow's quadratic (Eq. 5.118)
+    has wn_B = sqrt(a0/a2) = wn sqrt(r/(r + b)) (Eq. 5.120) and
+    2 zeta_B wn_B = (a1 - a0/a2)/a2 = b (1 + b/r + c/r^2)/(1 + b/r)^2 (Eq. 5.121): its
+    frequency error is set by b/r, its damping error mainly by c/r^2 = (wn/r)^2.
+
+    Attributes
+    ----------
+    r : float
+        The real root is -r [1/s] (the Dutch-roll cubic's: the rolling mode).
+    wn : float
+        The pair's natural frequency [rad/s].
+    zeta : float
+        The pair's damping ratio [-].
+    """
+
+    r: float
+    wn: float
+    zeta: float
+
+    @property
+    def b(self) -> float:
+        """2 zeta wn of the pair [1/s]."""
+        return 2.0 * self.zeta * self.wn
+
+    @property
+    def c(self) -> float:
+        """wn^2 of the pair [1/s^2]."""
+        return self.wn**2
+
+    @property
+    def b_over_r(self) -> float:
+        """b/r [-]: the pair's decay rate against the real root."""
+        return self.b / self.r
+
+    @property
+    def c_over_r2(self) -> float:
+        """c/r^2 = (wn/r)^2 [-]."""
+        return self.c / self.r**2
+
+    @property
+    def frequency_factor(self) -> float:
+        """sqrt(r/(r + b)) [-]: Bairstow's wn over the pair's (Eq. 5.120)."""
+        return math.sqrt(self.r / (self.r + self.b))  # Eq. (5.120)
+
+    @property
+    def damping_term(self) -> float:
+        """b (1 + b/r + c/r^2)/(1 + b/r)^2 [1/s]: Bairstow's 2 zeta wn (Eq. 5.121)."""
+        q = self.b_over_r
+        return self.b * (1.0 + q + self.c_over_r2) / (1.0 + q) ** 2  # Eq. (5.121)
+
+    @property
+    def bairstow_wn(self) -> float:
+        """Bairstow's natural frequency [rad/s] (Eq. 5.120)."""
+        return self.wn * self.frequency_factor
+
+    @property
+    def bairstow_zeta(self) -> float:
+        """Bairstow's damping ratio [-] (Eq. 5.121)."""
+        return self.damping_term / (2.0 * self.bairstow_wn)
+
+
+def bairstow_factors(cubic) -> BairstowFactors:
+    """Why Bairstow's step (Eqs. 5.115-5.121) errs on a cubic: its real root and pair.
+
+    Parameters
+    ----------
+    cubic : (3, 3) array_like [1/s] or Approximation
+        A plant matrix with one real root and one complex pair, e.g. the straight-path
+        Dutch-roll matrix (5.113), ``dutch_roll_approximation(fc).matrix`` (or that
+        Approximation itself).
+
+    Returns
+    -------
+    BairstowFactors
+        ``r``, the pair's ``wn``/``zeta``, and what Bairstow's quadratic makes of them.
+
+    Raises
+    ------
+    InputError
+        Not a finite 3x3 matrix, or its roots are not one real root and one pair, or the
+        real root is 0 or -b (Bairstow's quadratic then has no frequency).
+    """
+    A = cubic.matrix if isinstance(cubic, Approximation) else cubic
+    try:
+        A = np.asarray(A, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("cubic: expected a 3x3 matrix of numbers") from None
+    if A.shape != (3, 3) or not np.all(np.isfinite(A)):
+        raise InputError(f"cubic: expected a finite 3x3 matrix, got shape {A.shape}")
+    ms = modes(A)
+    real = [m for m in ms if not m.oscillatory]
+    pairs = [m for m in ms if m.oscillatory]
+    if len(real) != 1 or len(pairs) != 1:
+        raise InputError("cubic: its roots are not one real root and one complex pair: "
+                         + ", ".join(f"{m.eigenvalue:.4g}" for m in ms))
+    f = BairstowFactors(r=-float(real[0].eigenvalue.real), wn=pairs[0].wn, zeta=pairs[0].zeta)
+    if f.r == 0.0 or f.r + f.b <= 0.0 or f.r * f.c / (f.r + f.b) <= 0.0:
+        raise InputError(f"cubic: real root {-f.r:.4g} 1/s: Bairstow's quadratic "
+                         "a0/a2 = r c/(r + b) is not positive, so it has no frequency")
+    return f
+
+
+_SPIRAL_PARAMETERS = ("Cl_beta", "Cn_beta", "Cl_r", "Cn_r")
+
+
+def spiral_boundary(fc, parameter: str) -> float:
+    """The value of one coefficient at which the spiral root is zero, in closed form.
+
+    The spiral root of Eq. (5.109), (L_v N_r - L_r N_v)/L_v, is zero where its
+    numerator is; every dimensional factor cancels there, leaving
+    C_l_beta C_n_r = C_l_r C_n_beta. (It is also where the constant term of the
+    lateral characteristic polynomial changes sign: ``tests/test_approximations.py``
+    compares the boundary with the exact plant's, :func:`flightdyn.critical_values`.)
+
+    Parameters
+    ----------
+    fc : FlightCondition
+    parameter : {'Cl_beta', 'Cn_beta', 'Cl_r', 'Cn_r'}
+        The coefficient solved for; the others keep the condition's values.
+
+    Returns
+    -------
+    float
+        The coefficient's boundary value [per rad, or per unit rate for Cl_r, Cn_r].
+
+    Raises
+    ------
+    InputError
+        Another parameter, or no boundary: the coefficient it is divided by is zero.
+    """
+    if not isinstance(fc, FlightCondition):
+        raise InputError(f"fc: expected a FlightCondition, got {type(fc).__name__}")
+    if parameter not in _SPIRAL_PARAMETERS:
+        raise InputError(f"parameter: expected one of {', '.join(_SPIRAL_PARAMETERS)}, "
+                         f"got {parameter!r}")
+    lb, nb, lr, nr = (fc[k] for k in _SPIRAL_PARAMETERS)
+    # C_l_beta C_n_r = C_l_r C_n_beta (the numerator of Eq. 5.109), solved for one of them
+    num, den, name = {"Cl_beta": (lr * nb, nr, "Cn_r"), "Cn_beta": (lb * nr, lr, "Cl_r"),
+                      "Cl_r": (lb * nr, nb, "Cn_beta"), "Cn_r": (lr * nb, lb, "Cl_beta")}[parameter]
+    if den == 0.0:
+        raise InputError(f"parameter: {name} is 0 at {fc.label}, so no value of {parameter} "
+                         "makes the spiral neutral")
+    return num / den
 
 
 @dataclass(frozen=True, eq=False)

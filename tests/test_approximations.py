@@ -101,6 +101,86 @@ def test_bairstow_on_a_known_cubic():
         fd.bairstow(0.0, 1.0, 1.0)
 
 
+def _companion(a2, a1, a0):
+    """A 3x3 matrix whose characteristic polynomial is lambda^3 + a2 lambda^2 + a1 lambda + a0."""
+    return np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-a0, -a1, -a2]])
+
+
+def test_bairstow_factors_on_a_known_cubic():
+    # (lambda + 2)(lambda^2 + 0.4 lambda + 1): r = 2, b = 0.4, c = 1, so by hand
+    # a2 = 2.4, a1 = 1 + 2 x 0.4 = 1.8, a0 = 2 (Eq. 5.114); Bairstow (Eq. 5.118):
+    # wn_B^2 = a0/a2 = 0.83333, 2 zeta_B wn_B = (a1 - a0/a2)/a2 = (1.8 - 0.83333)/2.4 = 0.402778
+    f = fd.bairstow_factors(_companion(2.4, 1.8, 2.0))
+    assert (f.r, f.wn, f.zeta) == pytest.approx((2.0, 1.0, 0.2), rel=1e-12)
+    assert (f.b, f.c, f.b_over_r, f.c_over_r2) == pytest.approx((0.4, 1.0, 0.2, 0.25), rel=1e-12)
+    assert f.frequency_factor == pytest.approx(math.sqrt(2.0 / 2.4), rel=1e-12)
+    assert f.bairstow_wn == pytest.approx(math.sqrt(0.833333333333), rel=1e-9)
+    assert f.damping_term == pytest.approx(0.4027777777778, rel=1e-9)
+    # the same quadratic as fd.bairstow's coefficients
+    c2, c1, c0 = fd.bairstow(2.4, 1.8, 2.0)
+    assert f.bairstow_zeta == pytest.approx(c1 / c2 / (2 * math.sqrt(c0 / c2)), rel=1e-12)
+
+
+@pytest.mark.parametrize("number", ["2", "5", "7", "9", "10"])
+def test_bairstow_factors_give_the_dutch_roll_approximation(b747, number):
+    """Eqs. (5.120)-(5.121) through the cubic's own roots equal the approximation's
+    Bairstow quadratic at every condition (two routes to the same numbers)."""
+    fc = b747.condition(number)
+    approx = fd.dutch_roll_approximation(fc)
+    f = fd.bairstow_factors(approx)
+    assert f.bairstow_wn == pytest.approx(approx.wn, rel=1e-10)
+    assert f.bairstow_zeta == pytest.approx(approx.zeta, rel=1e-10)
+    # the cubic (5.114) is the matrix's characteristic polynomial: its real root is -r
+    assert np.min(np.abs(np.linalg.eigvals(approx.matrix) + f.r)) < 1e-9
+
+
+def test_bairstow_factors_reject_what_is_not_a_root_and_a_pair():
+    with pytest.raises(fd.InputError, match="3x3"):
+        fd.bairstow_factors(np.eye(4))
+    with pytest.raises(fd.InputError, match="one real root and one complex pair"):
+        fd.bairstow_factors(np.diag([-1.0, -2.0, -3.0]))
+    with pytest.raises(fd.InputError, match="3x3 matrix"):
+        fd.bairstow_factors("abc")
+
+
+def test_spiral_boundary_closed_form(fc2):
+    # Table 5.4, condition 2: Cl_beta = -0.221, Cn_r = -0.300, Cl_r = 0.101, Cn_beta = 0.150;
+    # by hand: Cn_beta = (-0.221)(-0.300)/0.101 = 0.0663/0.101 = 0.656436,
+    # Cl_beta = (0.101)(0.150)/(-0.300) = -0.0505 (Figs. 5.11, 5.12: about 0.6567, -0.051)
+    assert fd.spiral_boundary(fc2, "Cn_beta") == pytest.approx(0.0663 / 0.101, rel=1e-12)
+    assert fd.spiral_boundary(fc2, "Cl_beta") == pytest.approx(-0.0505, rel=1e-12)
+    # the exact plant's boundary (brentq on its event function): the same to 1e-9
+    for name, bounds in (("Cn_beta", (-0.07, 0.69)), ("Cl_beta", (-0.041, -0.561))):
+        cv = [c for c in fd.critical_values(fc2, name, bounds, axis="lateral")
+              if c.mode == "spiral"]
+        assert len(cv) == 1
+        assert cv[0].value == pytest.approx(fd.spiral_boundary(fc2, name), abs=1e-9)
+
+
+@pytest.mark.parametrize("number", ["5", "9", "10"])
+@pytest.mark.parametrize("name", ["Cl_beta", "Cn_beta", "Cl_r", "Cn_r"])
+def test_spiral_boundary_makes_the_exact_spiral_neutral(b747, number, name):
+    """Off the nominal path: at the boundary value the exact plant (Eq. 5.85) has a
+    zero root, and the spiral's sign differs on the two sides."""
+    fc = b747.condition(number)
+    v = fd.spiral_boundary(fc, name)
+    roots = np.linalg.eigvals(fd.lateral(fc.replace(**{name: v})).A)
+    assert np.min(np.abs(roots)) < 1e-9
+    step = 0.01 * max(abs(v), 0.01)
+    signs = {np.sign(min(np.linalg.eigvals(fd.lateral(fc.replace(**{name: x})).A),
+                         key=abs).real) for x in (v - step, v + step)}
+    assert signs == {-1.0, 1.0}
+
+
+def test_spiral_boundary_bad_input(fc2):
+    with pytest.raises(fd.InputError, match="parameter"):
+        fd.spiral_boundary(fc2, "Cy_beta")
+    with pytest.raises(fd.InputError, match="Cl_r is 0"):
+        fd.spiral_boundary(fc2.replace(Cl_r=0.0), "Cn_beta")
+    with pytest.raises(fd.InputError, match="FlightCondition"):
+        fd.spiral_boundary("b747", "Cn_beta")
+
+
 @pytest.mark.parametrize("number", ["2", "5", "7", "9", "10"])
 def test_approximation_table_compares_only_like_modes(b747, number):
     # issue 10 item 3: no row sets a pair against a real root (condition 7: 539 %)

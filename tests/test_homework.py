@@ -152,6 +152,16 @@ CHEATS = {
                    "cnb_dr = boundary(fc, 'Cn_beta', 'dutch roll', 0.0, 0.6)\n"
                    "cnb_spiral = boundary(fc, 'Cn_beta', 'spiral', 0.0, 0.6)\n"),
         }, ["q2b_test"]),
+        # the spiral's boundary in closed form (fd.spiral_boundary, Eq. 5.109), the Dutch
+        # roll's by the master's own brentq: only the shortcut earns nothing
+        "one_call_spiral": ({
+            "q2": ("{q2}\n_brentq_boundary = boundary\n"
+                   "def boundary(fc, name, mode, lo, hi):\n"
+                   "    if mode == 'spiral':\n"
+                   "        return fd.spiral_boundary(fc, name)\n"
+                   "    return _brentq_boundary(fc, name, mode, lo, hi)\n"
+                   "cnb_spiral = boundary(fc, 'Cn_beta', 'spiral', 0.0, 0.6)\n"),
+        }, ["q2b_test"]),
         "another_students_answers": ({
             "q1": f"FACTOR = my_pick(CN_R_FACTORS, {STUDENT!r})\nfc = my_condition()\n" + "{q1}",
         }, ["q1_test", "q2a_test", "q2b_test", "q3a_test", "q3b_test", "q4_test", "q4b_test"]),
