@@ -922,29 +922,39 @@ def _drive_explorer(nb: Page, ex: Explorer, stem: str, out_dir: Path, report,
         track = slider.locator(".noUi-target").first
         readout = slider.locator(".widget-readout")
         status = ex.box.locator(".flightdyn-status")
-        handle.scroll_into_view_if_needed()
-        clips = ex.clips()
-        handle.scroll_into_view_if_needed()
-        hb, tb = handle.bounding_box(), track.bounding_box()
-        if not hb or not tb:
-            problems.append(f"{label}: '{name}' has no visible slider handle to drag")
-            return
-        y = hb["y"] + hb["height"] / 2
-        x0, x1 = tb["x"] - 4, tb["x"] + tb["width"] + 4
-        ex.wait_quiet(QUIET_MS, 5.0)  # the last key move drawn, the kernel idle
+        # the last key move drawn and the kernel idle first: its status line and mode table
+        # arrive after its frame and may move the slider, which is measured afterwards
+        ex.wait_quiet(QUIET_MS, 5.0)
         counts = [nb.kernel_updates()]
-        page.mouse.move(hb["x"] + hb["width"] / 2, y)
-        page.mouse.down()
-        page.mouse.move(x0, y, steps=4)
-        t_start = time.perf_counter()
-        for k in range(1, DRAG_STEPS + 1):
-            page.mouse.move(x0 + (x1 - x0) * k / DRAG_STEPS, y)
-            pause = t_start + DRAG_S * k / DRAG_STEPS - time.perf_counter()
-            if pause > 0:
-                time.sleep(pause)
-        drag_s = time.perf_counter() - t_start
-        page.mouse.up()
-        t_release = time.perf_counter()
+        for attempt in (1, 2):  # a drag that did not take the handle along is done again
+            handle.scroll_into_view_if_needed()
+            clips = ex.clips()
+            handle.scroll_into_view_if_needed()
+            hb, tb = handle.bounding_box(), track.bounding_box()
+            if not hb or not tb:
+                problems.append(f"{label}: '{name}' has no visible slider handle to drag")
+                return
+            y = hb["y"] + hb["height"] / 2
+            x0, x1 = tb["x"] - 4, tb["x"] + tb["width"] + 4
+            page.mouse.move(hb["x"] + hb["width"] / 2, y)
+            page.mouse.down()
+            page.mouse.move(x0, y, steps=4)
+            t_start = time.perf_counter()
+            for k in range(1, DRAG_STEPS + 1):
+                page.mouse.move(x0 + (x1 - x0) * k / DRAG_STEPS, y)
+                pause = t_start + DRAG_S * k / DRAG_STEPS - time.perf_counter()
+                if pause > 0:
+                    time.sleep(pause)
+            drag_s = time.perf_counter() - t_start
+            page.mouse.up()
+            t_release = time.perf_counter()
+            info = slider.evaluate(JS_SLIDER)  # the handle in the page, not the kernel
+            if info is None or info["value"] >= info["max"] - 1e-9 * max(1.0, abs(info["max"])):
+                break
+            if attempt == 1:
+                report.notes.append(f"{label}: the drag of '{name}' left the handle at "
+                                    f"{readout.inner_text()}, short of its end: dragged again")
+                ex.wait_quiet(QUIET_MS, 5.0)
         counts.append(nb.kernel_updates())  # queued behind the update in flight, if any
         final = readout.inner_text().strip()
         d = {"control": name, "final": final, "drag_s": round(drag_s, 2), "settle_ms": None}
