@@ -125,7 +125,7 @@ def short_period_approximation(fc, neglect_small: bool = True) -> Approximation:
             [d.M_w + d.M_wdot * d.Z_w, d.M_q + d.M_wdot * d.u0],
         ])
         b1 = -(d.Z_w + d.M_q + d.u0 * d.M_wdot)  # Eq. (5.65)
-        b0 = d.Z_w * d.M_q - d.u0 * d.M_w  # Eq. (5.65) = -M_alpha + Z_alpha M_q/u0 (5.67)
+        b0 = d.Z_w * d.M_q - d.M_alpha  # Eq. (5.65) = -M_alpha + Z_alpha M_q/u0 (5.67)
         return _from_quadratic("short period", "5.64-5.67", b1, b0, A)
     k = 1.0 - d.Z_wdot
     A = np.array([  # Eq. (5.61)

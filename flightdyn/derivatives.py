@@ -77,6 +77,11 @@ class Derivatives:
     i_x: float
     i_z: float
 
+    @property
+    def M_alpha(self) -> float:
+        """M_alpha = u0 M_w [1/s^2]: the pitch stiffness of the short period (Eq. 5.67)."""
+        return self.u0 * self.M_w  # Eq. (5.67)
+
     def as_dict(self) -> dict[str, float]:
         """All derivatives by name."""
         return {f.name: getattr(self, f.name) for f in fields(self)}

@@ -144,7 +144,7 @@ def _laws(fc):
     """(mode, quantity, law, equation, approx, reference frequency) of each law."""
     d = dimensional_derivatives(fc)
     wn_ph = math.sqrt(2.0) * G0 / fc.u0  # Eq. (5.76)
-    wn_sp = _sqrt_or_none(d.Z_w * d.M_q - d.u0 * d.M_w)  # Eq. (5.67): -M_alpha + Z_alpha M_q/u0
+    wn_sp = _sqrt_or_none(d.Z_w * d.M_q - d.M_alpha)  # Eq. (5.67): -M_alpha + Z_alpha M_q/u0
     tau_r = -1.0 / d.L_p if d.L_p < 0 else None  # Eq. (5.102) with i_x = 0: lambda = L_p
     lam = roll_approximation(fc).eigenvalue.real  # Eq. (5.102)
     tau_rc = -1.0 / lam if lam < 0 else None

@@ -131,3 +131,12 @@ def test_replace_changes_only_the_named_derivatives(d2):
 def test_replace_names_a_bad_argument(d2, bad, where):
     with pytest.raises(fd.InputError, match=where):
         d2.replace(**bad)
+
+
+def test_m_alpha_is_the_pitch_stiffness_of_eq_5_67(fc2):
+    d = fd.dimensional_derivatives(fc2)
+    # M_alpha = u0 M_w = Q S cbar C_m_alpha / I_y (Table 5.1's M_w times u0), by hand
+    assert d.M_alpha == pytest.approx(fc2.Q * fc2.S * fc2.cbar * fc2["Cm_alpha"] / fc2.Iy,
+                                      rel=1e-12)
+    assert d.M_alpha == pytest.approx(-0.54, abs=0.005)  # the notes' -M_alpha = 0.54
+    assert d.replace(M_w=2 * d.M_w).M_alpha == pytest.approx(2 * d.M_alpha, rel=1e-15)
