@@ -352,6 +352,39 @@ def _full_draw_pixels(fig, bm=None):
     return np.asarray(fig.canvas.buffer_rgba()).copy()
 
 
+def test_blit_manager_remembers_regions_per_view_until_a_full_draw(lon):
+    """A panel rescaled back and forth between the same limits measures each region once
+    (the regions are kept per axes view), and every redraw still shows the pixels of a
+    full draw of the same state: those of a second, identical figure drawn in full (a
+    full draw of the first would forget the regions)."""
+    t, x, fig, panels, bm = _two_panels(lon)
+    _, _, ref, ref_panels, _ = _two_panels(lon)
+    x2 = x.copy()
+    x2[:, 0] *= 8.0
+
+    def show(scale):
+        for ps in (panels, ref_panels):
+            ps[0].update((t, scale * x2[:, :2]))
+        how = bm.update()
+        ref.canvas.draw()
+        np.testing.assert_array_equal(np.asarray(fig.canvas.buffer_rgba()),
+                                      np.asarray(ref.canvas.buffer_rgba()), err_msg=str(scale))
+        return how
+
+    assert bm.update() == "full"
+    assert show(1.0) == "full"  # the first rescale records the regions
+    scales = (0.05, 3.0, 40.0)
+    assert [show(s) for s in scales] == ["axes"] * 3
+    back_and_forth = (3.0, 0.05, 3.0, 40.0)  # from 40 to 40: the same views the second time
+    assert [show(s) for s in back_and_forth] == ["axes"] * 4
+    measured = bm.extents_measured
+    assert [show(s) for s in back_and_forth] == ["axes"] * 4
+    assert bm.extents_measured == measured, "a view seen before was measured again"
+    bm.draw()  # a full draw forgets them
+    assert show(3.0) == "full" and show(0.05) == "axes"
+    assert bm.extents_measured > measured
+
+
 def test_blit_manager_redraws_only_the_axes_whose_limits_moved(lon):
     """Limits moving in one panel: the first time a full draw (which records the panels'
     regions), then only that panel is redrawn ('axes'), and the pixels equal a plain full

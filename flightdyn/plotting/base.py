@@ -304,6 +304,15 @@ class Drawn:
 
 # -- blitting --------------------------------------------------------------------
 
+def _axes_view(ax) -> tuple:
+    """(limits, position and visibility [float array]; titles, axis labels and legend
+    entries [tuple of str]) of one axes: what BlitManager compares between updates."""
+    return (np.array([*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
+                      float(ax.get_visible())], dtype=float),
+            (*(ax.get_title(loc) for loc in ("left", "center", "right")),
+             ax.get_xlabel(), ax.get_ylabel(), *_legend_texts(ax)))
+
+
 def _legend_texts(ax) -> list:
     """The entries of the legends of ``ax`` and of its insets (``ax.child_axes``)."""
     out = []
@@ -350,6 +359,10 @@ class BlitManager:
     ----------
     full_draws, axes_draws, blits : int
         How many updates were full draws, redraws of some axes, and blits.
+    extents_measured : int
+        How many regions were measured (``get_tightbbox``); a region is remembered per
+        axes view between full draws, so a slider moved back over the same views
+        measures nothing again.
     """
 
     #: Margin [px] around an axes' tight bounding box in the region redrawn with it
@@ -358,6 +371,8 @@ class BlitManager:
     #: (a side without labels ends at the spine, whose stroke then reached a pixel column
     #: beyond the region, drawn twice: the mode animation's side view).
     PAD_PX = 1
+    #: Regions remembered (per axes view) between two full draws, at most.
+    EXTENT_CACHE = 512
 
     def __init__(self, canvas, artists=(), full_draw: str = "draw"):
         if full_draw not in ("draw", "draw_idle"):
@@ -369,6 +384,8 @@ class BlitManager:
         self._background = None
         self._view = None
         self._extents: dict = {}  # axes -> its region as drawn last [px]
+        self._extent_cache: dict = {}  # (axes, its view) -> region, since the last full draw
+        self.extents_measured = 0
         self._want_extents = False  # record the regions at the next full draw
         self._drawn = False  # the canvas has drawn (a draw_event): direct draws are safe
         self.full_draws = 0
@@ -414,11 +431,7 @@ class BlitManager:
         phasor's mode name, a mode animation's height scale, a locus's branch names)."""
         fig = self.figure
         axes = tuple(fig.axes)
-        per_axes = [(np.array([*ax.get_xlim(), *ax.get_ylim(), *ax.get_position().bounds,
-                               float(ax.get_visible())], dtype=float),
-                     (*(ax.get_title(loc) for loc in ("left", "center", "right")),
-                      ax.get_xlabel(), ax.get_ylabel(), *_legend_texts(ax)))
-                    for ax in axes]
+        per_axes = [_axes_view(ax) for ax in axes]
         return np.array([*fig.bbox.bounds, fig.dpi], dtype=float), axes, per_axes
 
     def _changed_axes(self) -> list | None:
@@ -435,16 +448,30 @@ class BlitManager:
     def _extent(self, ax, renderer) -> Bbox:
         """The region [px] of ``ax`` without its animated artists: its tight bounding
         box (tick labels, titles, legend), padded by PAD_PX and half the widest spine's
-        stroke, on whole pixels."""
+        stroke, on whole pixels. Remembered per axes view until the next full draw: what
+        an axes draws outside its animated artists changes only with its view (else
+        the update would not redraw it at all) or at a full draw, and measuring costs
+        about as much as drawing the axes (ticks and text laid out)."""
+        numbers, texts = _axes_view(ax)
+        key = (ax, tuple(numbers.tolist()), texts)
+        box = self._extent_cache.get(key)
+        if box is not None:
+            return box
         static = [a for a in ax.get_children() if a.get_visible() and not a.get_animated()]
         bb = ax.get_tightbbox(renderer, bbox_extra_artists=static)
         if bb is None:  # an invisible axes: nothing drawn
-            return Bbox.from_extents(0, 0, 0, 0)
-        stroke = max((sp.get_linewidth() for sp in ax.spines.values() if sp.get_visible()),
-                     default=0.0) * self.figure.dpi / 72.0  # [pt] -> [px]
-        p = self.PAD_PX + math.ceil(stroke / 2.0)
-        return Bbox.from_extents(math.floor(bb.x0) - p, math.floor(bb.y0) - p,
-                                 math.ceil(bb.x1) + p, math.ceil(bb.y1) + p)
+            box = Bbox.from_extents(0, 0, 0, 0)
+        else:
+            stroke = max((sp.get_linewidth() for sp in ax.spines.values()
+                          if sp.get_visible()), default=0.0) * self.figure.dpi / 72.0  # [px]
+            p = self.PAD_PX + math.ceil(stroke / 2.0)
+            box = Bbox.from_extents(math.floor(bb.x0) - p, math.floor(bb.y0) - p,
+                                    math.ceil(bb.x1) + p, math.ceil(bb.y1) + p)
+        if len(self._extent_cache) >= self.EXTENT_CACHE:
+            self._extent_cache.clear()
+        self._extent_cache[key] = box
+        self.extents_measured += 1
+        return box
 
     def _axes_to_redraw(self, changed) -> tuple[dict, dict] | None:
         """({axes: region to paint}, {changed axes: its region after the change}) for the
@@ -498,6 +525,7 @@ class BlitManager:
             self._background = None
             return
         self._drawn = True
+        self._extent_cache = {}  # a full draw may change what any axes draws
         self._background = canvas.copy_from_bbox(self.figure.bbox)
         self._draw_animated()
         self._view = self._view_state()
