@@ -127,6 +127,14 @@ CHEATS = {
                    "def lanchester(fc):\n    p = fd.lanchester_phugoid(fc)\n    return p.wn, p.zeta\n"
                    "wn_ph, zeta_ph = phugoid_approx(fc)\nwn_lan, zeta_lan = lanchester(fc)\n"),
         }, ["q2_test", "q3_test"]),
+        # a copy of the function, made before the hidden test disables the original: the
+        # same code under another name (caught by _hw_forbid's profile hook)
+        "copied_function": ({
+            "q2": ("import types\n_f = fd.short_period_approximation\n"
+                   "_spa = types.FunctionType(_f.__code__, _f.__globals__, 'x', _f.__defaults__)\n"
+                   "def short_period_approx(fc):\n    s = _spa(fc)\n    return s.matrix, s.wn, s.zeta\n"
+                   "A_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
+        }, ["q2_test"]),
         "another_students_answers": ({
             "q1": (f"SM = my_pick(STATIC_MARGINS, {STUDENT!r})\n"
                    "fc = fd.load_aircraft('b747').condition(5).with_static_margin(SM)\n"
@@ -151,6 +159,12 @@ CHEATS = {
                    "            if cv.mode == mode][0]\n"
                    "cnb_dr = boundary(fc, 'Cn_beta', 'dutch roll', 0.0, 0.6)\n"
                    "cnb_spiral = boundary(fc, 'Cn_beta', 'spiral', 0.0, 0.6)\n"),
+        }, ["q2b_test"]),
+        "critical_events": ({
+            "q2": ("{q2}\ndef boundary(fc, name, mode, lo, hi):\n"
+                   "    loc, crit = fd.loci.sweep_with_critical_values(fc, name, np.linspace(lo, hi, 401),\n"
+                   "                                                   axis='lateral')\n"
+                   "    return [c.value for c in crit if c.mode == mode and c.kind == 'stability boundary'][0]\n"),
         }, ["q2b_test"]),
         # the spiral's boundary in closed form (fd.spiral_boundary, Eq. 5.109), the Dutch
         # roll's by the master's own brentq: only the shortcut earns nothing
@@ -192,6 +206,10 @@ CHEATS = {
                    "def fwd_limit(fc):\n    return _b(fc, False)\n"
                    "sm_aft9, limit_aft9 = aft_limit(fc)\nsm_fwd9, limit_fwd9 = fwd_limit(fc)\n"),
         }, ["q1_test", "q4_test"]),
+        "rate_mode": ({
+            "q2": ("{q2}\ndef sp_level(values, category):\n"
+                   "    return fd.rate_mode('short period', category, **values)['mode']\n"),
+        }, ["q2_test"]),
         "another_students_answers": ({
             "q1": f"FACTOR = my_pick(CM_Q_FACTORS, {STUDENT!r})\nfc = my_condition(9)\n" + "{q1}",
         }, ["q1_test", "q3_test", "q4_test", "q5_test", "q6_test"]),
@@ -213,6 +231,10 @@ CHEATS = {
                    "                               zeta_wn_min=0.15, washout=tau)\n"
                    "K_nw = smallest_gain(fc)\n"),
         }, ["q4_test"]),
+        "rate_mode": ({
+            "q2": ("{q2}\ndef dr_level(zeta, zeta_wn, wn):\n"
+                   "    return fd.rate_mode('dutch roll', 'B', zeta=zeta, zeta_wn=zeta_wn, wn=wn)['mode']\n"),
+        }, ["q2_test"]),
         "another_students_answers": ({
             "q1": (f"F_NR, F_NDR = my_pick(FACTORS, {STUDENT!r})\nfc = my_condition(9)\n"
                    "lat = fd.lateral(fc).scaled()\n{q1}"),
