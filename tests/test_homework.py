@@ -205,7 +205,8 @@ CHEATS = {
                    "def aft_limit(fc):\n    return _b(fc, True)\n"
                    "def fwd_limit(fc):\n    return _b(fc, False)\n"
                    "sm_aft9, limit_aft9 = aft_limit(fc)\nsm_fwd9, limit_fwd9 = fwd_limit(fc)\n"),
-        }, ["q1_test", "q4_test"]),
+        # q5, q6 too: they call the student's aft_limit/fwd_limit with the shortcut disabled
+        }, ["q1_test", "q4_test", "q5_test", "q6_test"]),
         "rate_mode": ({
             "q2": ("{q2}\ndef sp_level(values, category):\n"
                    "    return fd.rate_mode('short period', category, **values)['mode']\n"),
@@ -231,6 +232,20 @@ CHEATS = {
                    "                               zeta_wn_min=0.15, washout=tau)\n"
                    "K_nw = smallest_gain(fc)\n"),
         }, ["q4_test"]),
+        # Question 4 skipped, Question 5's gain from fd.gain_for_level: q5_test calls the
+        # student's smallest_gain (missing here) with the shortcuts disabled
+        "skip_q4": ({
+            "q4": ("def loop_figures(fcx, K, tau=None):\n"
+                   "    lam = np.linalg.eigvals(fd.feedback(fd.lateral(fcx).scaled(), 'r', 'delta_r', K,\n"
+                   "                                        washout=tau).A)\n"
+                   "    dr = lam[np.argmax(lam.imag)]\n"
+                   "    return -dr.real / abs(dr), -dr.real, abs(dr), min(lam, key=abs).real\n"),
+            "q5": ("K_w3 = fd.gain_for_level(fd.lateral(fc).scaled(), (0.0, -3.0), washout=3.0,\n"
+                   "                         category='B')\n"
+                   "lam_spiral_w3 = loop_figures(fc, K_w3, 3.0)[3]\n"
+                   "zeta_wn_best_tau1 = max(loop_figures(fc, k, 1.0)[1] for k in gains)\n"
+                   "zeta_wn_best_tau2 = max(loop_figures(fc, k, 2.0)[1] for k in gains)\n"),
+        }, ["q4_test", "q5_test"]),
         "rate_mode": ({
             "q2": ("{q2}\ndef dr_level(zeta, zeta_wn, wn):\n"
                    "    return fd.rate_mode('dutch roll', 'B', zeta=zeta, zeta_wn=zeta_wn, wn=wn)['mode']\n"),
