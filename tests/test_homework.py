@@ -160,6 +160,12 @@ CHEATS = {
                    "cnb_dr = boundary(fc, 'Cn_beta', 'dutch roll', 0.0, 0.6)\n"
                    "cnb_spiral = boundary(fc, 'Cn_beta', 'spiral', 0.0, 0.6)\n"),
         }, ["q2b_test"]),
+        # no working boundary, and the spiral's C_l_beta in closed form: q3a_test calls the
+        # student's boundary with the shortcuts disabled
+        "clb_spiral_closed_form": ({
+            "q2": ("{q2}\ndef boundary(fc, name, mode, lo, hi):\n    return 0.0\n"),
+            "q3": "{q3}\nclb_spiral = fd.spiral_boundary(fc, 'Cl_beta')\n",
+        }, ["q2b_test", "q3a_test"]),
         "critical_events": ({
             "q2": ("{q2}\ndef boundary(fc, name, mode, lo, hi):\n"
                    "    loc, crit = fd.loci.sweep_with_critical_values(fc, name, np.linspace(lo, hi, 401),\n"
