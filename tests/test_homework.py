@@ -103,6 +103,14 @@ CHEATS = {
             "q4": ("def first_order(m, c, k):\n    p = fd.spring_mass_damper(*fd.damping_ratio_and_frequency(m, c, k), m=m)\n"
                    "    return p.A, p.B\nA, B = first_order(m, c, k)\n"),
         }, ["q1_test", "q4_test"]),
+        "one_call_roots": ({
+            "q2": ("def roots(zeta, wn):\n    return fd.second_order_roots(zeta, wn)\n"
+                   "wd = wn * np.sqrt(1 - zeta**2)\nlam1, lam2 = roots(zeta, wn)\n"),
+            "q3": ("def decay(zeta, wn):\n"
+                   "    m = fd.mode_from_eigenvalue(complex(-zeta * wn, wn * np.sqrt(1 - zeta**2)))\n"
+                   "    return m.period, m.t_half, m.n_half\n"
+                   "T, t_half, n_half = decay(zeta, wn)\n"),
+        }, ["q2_test", "q3_test"]),
         "another_students_answers": ({
             "q1": f"m, k, _z = my_pick(VARIANTS, {STUDENT!r})\nc = round(2.0 * _z * np.sqrt(k * m), 12)\n{{q1}}",
         }, ["q1_test", "q2_test", "q3_test", "q4_test", "q5_test", "q6_test", "q7_test"]),
