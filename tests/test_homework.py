@@ -111,6 +111,12 @@ CHEATS = {
                    "    return m.period, m.t_half, m.n_half\n"
                    "T, t_half, n_half = decay(zeta, wn)\n"),
         }, ["q2_test", "q3_test"]),
+        # a hand response 1 % off, and Question 7's check of it claimed clean: q7_test
+        # recomputes max_diff from the student's x_hand
+        "claimed_agreement": ({
+            "q6": "{q6}\nx_hand = 1.01 * x_hand\n",
+            "q7": "{q7}\nmax_diff = 0.0\n",
+        }, ["q6_test", "q7_test"]),
         "another_students_answers": ({
             "q1": f"m, k, _z = my_pick(VARIANTS, {STUDENT!r})\nc = round(2.0 * _z * np.sqrt(k * m), 12)\n{{q1}}",
         }, ["q1_test", "q2_test", "q3_test", "q4_test", "q5_test", "q6_test", "q7_test"]),
@@ -190,6 +196,13 @@ CHEATS = {
                    "    return _brentq_boundary(fc, name, mode, lo, hi)\n"
                    "cnb_spiral = boundary(fc, 'Cn_beta', 'spiral', 0.0, 0.6)\n"),
         }, ["q2b_test"]),
+        # one design that is robust for every variant (the window's middle, not its
+        # most-dihedral edge), its figures computed right: only the design is not the student's
+        "fixed_design": ({
+            "q4": ("{q4}\nCl_beta_design, Cn_beta_design = -0.05, 0.14\n"
+                   "zeta_design, lam_spiral_design = lateral_figures(fc.replace(Cl_beta=Cl_beta_design,\n"
+                   "                                                            Cn_beta=Cn_beta_design))\n"),
+        }, ["q4_test"]),
         "another_students_answers": ({
             "q1": f"FACTOR = my_pick(CN_R_FACTORS, {STUDENT!r})\nfc = my_condition()\n" + "{q1}",
         }, ["q1_test", "q2a_test", "q2b_test", "q3a_test", "q3b_test", "q4_test", "q4b_test"]),
@@ -264,6 +277,12 @@ CHEATS = {
             "q2": ("{q2}\ndef dr_level(zeta, zeta_wn, wn):\n"
                    "    return fd.rate_mode('dutch roll', 'B', zeta=zeta, zeta_wn=zeta_wn, wn=wn)['mode']\n"),
         }, ["q2_test"]),
+        # one damper that is robust for every variant (tau 4 s, K -1.3 s), its figures
+        # computed right: only the gain is not the least the student's airplane needs
+        "fixed_design": ({
+            "q6": ("{q6}\ntau_design, K_design = 4.0, -1.3\n"
+                   "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"),
+        }, ["q6_test"]),
         "another_students_answers": ({
             "q1": (f"F_NR, F_NDR = my_pick(FACTORS, {STUDENT!r})\nfc = my_condition(9)\n"
                    "lat = fd.lateral(fc).scaled()\n{q1}"),
@@ -531,56 +550,109 @@ def test_hw2_every_variant_has_both_oscillations(sm):
     assert -d.u0 * d.M_w + d.Z_w * d.M_q > 0 and d.Z_u < 0
 
 
-@pytest.mark.parametrize("factor", _on("hw3"))
-def test_hw3_every_variant_has_its_boundaries_and_a_robust_design(factor):
+def _hw3_fig(f):  # (Dutch roll zeta, spiral eigenvalue [1/s]) by fd.modes' names
+    named = {m.name: m for m in fd.modes(fd.lateral(f))}
+    return named["dutch roll"].zeta, named["spiral"].eigenvalue.real
+
+
+def _hw3_window(f):  # hw3 Question 3(b): the C_l_beta of zeta_DR = 0.08 and of t_double = 20 s
     from scipy.optimize import brentq
 
+    return (brentq(lambda v: _hw3_fig(f.replace(Cl_beta=v))[0] - 0.08, 0.05, -0.30),
+            brentq(lambda v: _hw3_fig(f.replace(Cl_beta=v))[1] - np.log(2) / 20.0, 0.05, -0.30))
+
+
+def _hw3_robust(fc, cn):  # hw3 Question 4(a): the nine corners inside window() at three C_n_beta
+    e = [_hw3_window(fc.replace(Cn_beta=cn + d)) for d in (-0.01, 0.0, 0.01)]
+    return max(x[0] for x in e) + 0.01, min(x[1] for x in e) - 0.01
+
+
+def _hw3_cond(factor):
     fc = fd.load_aircraft("b747").condition(9)
-    fc = fc.replace(Cn_r=factor * fc["Cn_r"])
+    return fc.replace(Cn_r=factor * fc["Cn_r"])
+
+
+@pytest.mark.parametrize("factor", _on("hw3"))
+def test_hw3_every_variant_has_its_boundaries_and_a_robust_design(factor):
+    fc = _hw3_cond(factor)
     cv = {c.mode: c.value for c in fd.critical_values(fc, "Cn_beta", (0.0, 0.6), axis="lateral")}
     assert set(cv) == {"dutch roll", "spiral"}
     assert [c.mode for c in fd.critical_values(fc, "Cl_beta", (-0.02, -0.30), axis="lateral")] == ["spiral"]
-
-    def fig(f):
-        named = {m.name: m for m in fd.modes(fd.lateral(f))}
-        return named["dutch roll"].zeta, named["spiral"].eigenvalue.real
-
-    zmax = max(fig(fc.replace(Cn_beta=v))[0] for v in np.linspace(0.0, 0.6, 61))
+    zmax = max(_hw3_fig(fc.replace(Cn_beta=v))[0] for v in np.linspace(0.0, 0.6, 61))
     assert zmax < 0.08  # Question 2(c): the fin alone cannot do it, for every variant
+    # Question 4: the master's design (C_n_beta 0.14, 0.001 inside the most-dihedral edge)
+    # meets both targets at the nine corners, checked corner by corner here
+    most, least = _hw3_robust(fc, 0.14)
+    assert most + 0.01 < least
+    cl = np.ceil((most + 0.001) * 1e4) / 1e4
+    for dl in (-0.01, 0.0, 0.01):
+        for dn in (-0.01, 0.0, 0.01):
+            z, s = _hw3_fig(fc.replace(Cl_beta=cl + dl, Cn_beta=0.14 + dn))
+            assert z >= 0.08 and (s < 0 or np.log(2) / s >= 20.0), (dl, dn)
 
-    def window(f):
-        return (brentq(lambda v: fig(f.replace(Cl_beta=v))[0] - 0.08, 0.05, -0.30),
-                brentq(lambda v: fig(f.replace(Cl_beta=v))[1] - np.log(2) / 20.0, 0.05, -0.30))
 
-    lo, hi = window(fc.replace(Cn_beta=0.13)), window(fc.replace(Cn_beta=0.15))
-    assert max(lo[0], hi[0]) + 0.01 < min(lo[1], hi[1]) - 0.01  # room for the master's design
+@pytest.mark.skipif("hw3" not in AIDS, reason="hw3 is not among FLIGHTDYN_HOMEWORK")
+def test_hw3_no_design_serves_two_variants():
+    """Question 4's design must lie within 0.003 of the variant's most-dihedral edge: at any
+    C_n_beta up to 0.15 the edges of two variants are further apart than that, so a design
+    copied from a classmate (or one fixed design) fails, although one design, C_l_beta
+    -0.05 at C_n_beta 0.14, is robust for every variant."""
+    for cn in (0.10, 0.125, 0.15):
+        edges = sorted(_hw3_robust(_hw3_cond(f), cn)[0] for f in variants("hw3"))
+        assert min(np.diff(edges)) > 0.003, (cn, edges)
+    for f in variants("hw3"):
+        most, least = _hw3_robust(_hw3_cond(f), 0.14)
+        assert most < -0.05 < least and -0.05 > most + 0.003  # the fixed_design cheat
+
+
+def _hw5_cond(v, n):
+    c = fd.load_aircraft("b747").condition(n)
+    return c.replace(Cn_r=v[0] * c["Cn_r"], Cn_dr=v[1] * c["Cn_dr"])
+
+
+def _hw5_loop(p, K, tau):  # Dutch roll (zeta, zeta wn, wn) and spiral root of the loop
+    lam = np.linalg.eigvals(fd.feedback(p, "r", "delta_r", K, washout=tau).A)
+    dr = lam[np.argmax(lam.imag)]
+    return -dr.real / abs(dr), -dr.real, abs(dr), min(lam, key=abs).real
+
+
+def _hw5_robust(plants, K, tau):  # Question 6: Level 1 Dutch roll and spiral at 0.8-1.2 K
+    for p in plants:
+        for g in (0.8, 1.0, 1.2):
+            zeta, zw, wn, s = _hw5_loop(p, g * K, tau)
+            if not (zeta >= 0.08 and zw >= 0.15 and wn >= 0.4 and (s <= 0 or np.log(2) / s >= 20.0)):
+                return False
+    return True
+
+
+def _hw5_least(plants, tau):  # the least |K| of Question 6: 0.8 K reaches the larger need
+    kw = dict(zeta_min=0.08, zeta_wn_min=0.15)
+    return min(fd.gain_for_damping(p, (0.0, -3.0), washout=tau, **kw) for p in plants) / 0.8
 
 
 @pytest.mark.parametrize("v", _on("hw5"))
 def test_hw5_every_variant_has_its_gains_and_the_design(v):
     """K for a Level 1 Dutch roll exists in (0, -3) s with and without washout, and the
-    master's recipe (tau 4 s, 1.3 x the larger need) is Level 1 at 0.8-1.2 K at both
-    conditions (numpy eigenvalues of the loop built by fd.feedback)."""
-    ac = fd.load_aircraft("b747")
-
-    def cond(n):
-        c = ac.condition(n)
-        return c.replace(Cn_r=v[0] * c["Cn_r"], Cn_dr=v[1] * c["Cn_dr"])
-
-    kw = dict(zeta_min=0.08, zeta_wn_min=0.15)
-    lat9, lat10 = fd.lateral(cond(9)).scaled(), fd.lateral(cond(10)).scaled()
+    master's recipe (tau 4 s, 0.5 % above the least gain) is Level 1 at 0.8-1.2 K at both
+    conditions (numpy eigenvalues of the loop built by fd.feedback), and so is the
+    fixed_design cheat's damper (tau 4 s, K -1.3 s)."""
+    lat9, lat10 = (fd.lateral(_hw5_cond(v, n)).scaled() for n in (9, 10))
     for tau in (None, 3.0, 3.5):
-        assert -3.0 < fd.gain_for_damping(lat9, (0.0, -3.0), washout=tau, **kw) < 0.0
-    need = [fd.gain_for_damping(p, (0.0, -3.0), washout=4.0, **kw) for p in (lat9, lat10)]
-    K = round(1.3 * min(need), 2)
-    for p in (lat9, lat10):
-        for g in (0.8, 1.0, 1.2):
-            lam = np.linalg.eigvals(fd.feedback(p, "r", "delta_r", g * K, washout=4.0).A)
-            dr = lam[np.argmax(lam.imag)]
-            zeta, zw, wn = -dr.real / abs(dr), -dr.real, abs(dr)
-            assert zeta >= 0.08 and zw >= 0.15 and wn >= 0.4
-            s = min(lam, key=abs).real
-            assert s <= 0 or np.log(2) / s >= 20.0
+        assert -3.0 < fd.gain_for_damping(lat9, (0.0, -3.0), washout=tau, zeta_min=0.08, zeta_wn_min=0.15) < 0.0
+    K = np.floor(_hw5_least((lat9, lat10), 4.0) * 1.005 * 1e4) / 1e4
+    assert _hw5_robust((lat9, lat10), K, 4.0)
+    assert _hw5_robust((lat9, lat10), -1.3, 4.0) and 1.3 > 1.02 * abs(_hw5_least((lat9, lat10), 4.0))
+
+
+@pytest.mark.skipif("hw5" not in AIDS, reason="hw5 is not among FLIGHTDYN_HOMEWORK")
+def test_hw5_one_damper_serves_at_most_two_variants():
+    """Question 6 takes the least robust |K| to within 2 %: at any washout on a grid of
+    3-5 s, the 2 % bands of the 16 variants overlap at most two at a time, so a copied
+    damper passes a classmate's variant only by the chance of a near neighbour."""
+    for tau in (3.0, 4.0, 5.0):
+        least = sorted(abs(_hw5_least([fd.lateral(_hw5_cond(v, n)).scaled() for n in (9, 10)], tau))
+                       for v in variants("hw5"))
+        assert max(sum(k <= x <= 1.02 * k for k in least) for x in least) <= 2, (tau, least)
 
 
 def test_the_grading_runs_finish(graded):
