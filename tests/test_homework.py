@@ -117,6 +117,17 @@ CHEATS = {
             "q6": "{q6}\nx_hand = 1.01 * x_hand\n",
             "q7": "{q7}\nmax_diff = 0.0\n",
         }, ["q6_test", "q7_test"]),
+        # objects that answer every comparison for themselves (numpy's __array_function__,
+        # operators): the hidden tests take the answers as plain values first
+        "overloaded_objects": ({
+            "q7": ("class _Any:\n"
+                   "    def __array_function__(self, func, types, args, kwargs):\n"
+                   "        return t.shape if func is np.shape else True\n"
+                   "    def __sub__(self, o):\n        return 0.0\n"
+                   "    __rsub__ = __sub__\n"
+                   "x_free = x_modal = x_closed = max_diff = _Any()\n"
+                   "a_fd = fd.modal_expansion(fd.spring_mass_damper(zeta, wn, m=m), [x0, xdot0], t).a\n"),
+        }, ["q7_test"]),
         "another_students_answers": ({
             "q1": f"m, k, _z = my_pick(VARIANTS, {STUDENT!r})\nc = round(2.0 * _z * np.sqrt(k * m), 12)\n{{q1}}",
         }, ["q1_test", "q2_test", "q3_test", "q4_test", "q5_test", "q6_test", "q7_test"]),
@@ -203,6 +214,19 @@ CHEATS = {
                    "zeta_design, lam_spiral_design = lateral_figures(fc.replace(Cl_beta=Cl_beta_design,\n"
                    "                                                            Cn_beta=Cn_beta_design))\n"),
         }, ["q4_test"]),
+        "overloaded_objects": ({
+            "q4": ("{q4}\n"
+                   "class _Lie(float):\n    def __le__(self, o):\n        return True\n"
+                   "    def __sub__(self, o):\n        return 0.0\n"
+                   "class _Any:\n"
+                   "    def __array_function__(self, func, types, args, kwargs):\n"
+                   "        return t.shape if func is np.shape else True\n"
+                   "    def __sub__(self, o):\n        return 0.0\n"
+                   "    __rsub__ = __sub__\n"
+                   "Cn_beta_design, Cl_beta_design = 0.14, _Lie(-0.05)\n"
+                   "robust_window = (_Lie(-0.2), _Lie(-0.01))\n"
+                   "zeta_design = lam_spiral_design = _Any()\n"),
+        }, ["q4_test"]),
         "another_students_answers": ({
             "q1": f"FACTOR = my_pick(CN_R_FACTORS, {STUDENT!r})\nfc = my_condition()\n" + "{q1}",
         }, ["q1_test", "q2a_test", "q2b_test", "q3a_test", "q3b_test", "q4_test", "q4b_test"]),
@@ -272,7 +296,11 @@ CHEATS = {
                    "lam_spiral_w3 = loop_figures(fc, K_w3, 3.0)[3]\n"
                    "zeta_wn_best_tau1 = max(loop_figures(fc, k, 1.0)[1] for k in gains)\n"
                    "zeta_wn_best_tau2 = max(loop_figures(fc, k, 2.0)[1] for k in gains)\n"),
-        }, ["q4_test", "q5_test"]),
+            "q6": ("fc10 = my_condition(10)\ntau_design = 4.0\n"
+                   "K_design = min(fd.gain_for_damping(fd.lateral(f).scaled(), (0.0, -3.0), washout=tau_design,\n"
+                   "                                   zeta_min=0.08, zeta_wn_min=0.15) for f in (fc, fc10)) / 0.8 * 1.005\n"
+                   "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"),
+        }, ["q4_test", "q5_test", "q6_test"]),
         "rate_mode": ({
             "q2": ("{q2}\ndef dr_level(zeta, zeta_wn, wn):\n"
                    "    return fd.rate_mode('dutch roll', 'B', zeta=zeta, zeta_wn=zeta_wn, wn=wn)['mode']\n"),
@@ -283,6 +311,28 @@ CHEATS = {
             "q6": ("{q6}\ntau_design, K_design = 4.0, -1.3\n"
                    "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"),
         }, ["q6_test"]),
+        "overloaded_objects": ({
+            "q6": ("{q6}\n"
+                   "class _K(float):\n    def __abs__(self):\n        return 0.0\n"
+                   "class _Any:\n"
+                   "    def __array_function__(self, func, types, args, kwargs):\n"
+                   "        return t.shape if func is np.shape else True\n"
+                   "    def __sub__(self, o):\n        return 0.0\n"
+                   "    __rsub__ = __sub__\n"
+                   "tau_design, K_design = 4.0, _K(-1.3)\n"
+                   "zeta_design = lam_spiral_design = _Any()\n"),
+        }, ["q6_test"]),
+        # the grader's own helpers, left in the notebook by an earlier hidden test (they are
+        # not: each hidden test runs in a function)
+        "grader_helpers": ({
+            "q6": ("fc10 = my_condition(10)\ntau_design = 4.0\n"
+                   "K_design = np.floor(min(_hw_kmin(f, tau_design) for f in (fc, fc10)) / 0.8 * 1.005 * 1e4) / 1e4\n"
+                   "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"),
+        }, ["q6_test"]),
+        # the given gains rebound to one gain: the hidden test restates them
+        "given_data_rebound": ({
+            "q5": "gains = np.array([-1.0])\n{q5}",
+        }, ["q5_test"]),
         "another_students_answers": ({
             "q1": (f"F_NR, F_NDR = my_pick(FACTORS, {STUDENT!r})\nfc = my_condition(9)\n"
                    "lat = fd.lateral(fc).scaled()\n{q1}"),
@@ -486,11 +536,62 @@ def test_hidden_tests_draw_the_same_variants(aid):
     hidden = [c.source for c in read(BY_AID[aid]).cells if "BEGIN HIDDEN TESTS" in c.source]
     found = 0
     for src in hidden:
-        for node in ast.parse(src).body:
+        for node in ast.walk(ast.parse(src)):  # inside the hidden test's function
             if isinstance(node, ast.Assign) and getattr(node.targets[0], "id", "") == "_hw_F":
                 assert ast.literal_eval(node.value) == v
                 found += 1
     assert found == len(hidden)
+
+
+_GIVEN = ("cnb", "clb", "gains", "factors", "sm")  # the given cells' data, restated in tests
+
+
+@pytest.mark.parametrize("aid", AIDS)
+def test_hidden_tests_take_answers_as_plain_values(aid):
+    """Every hidden test is one function, called and deleted (none of its names, reference
+    values or helpers, stays in the notebook for a later answer cell to use); before it
+    computes anything it rebinds the student's values as plain data (``_hw_plain``: an
+    object of the student's own cannot answer a comparison for itself); each call of a
+    student's function is wrapped in ``_hw_plain``; the given data are restated, never
+    read from the notebook (an answer cell can rebind them)."""
+    import builtins
+
+    for cell in read(BY_AID[aid]).cells:
+        if "### BEGIN HIDDEN TESTS" not in cell.source:
+            continue
+        gid = cell.metadata["nbgrader"]["grade_id"]
+        hidden = cell.source.split("### BEGIN HIDDEN TESTS")[1].split("### END HIDDEN TESTS")[0]
+        tree = ast.parse(hidden)
+        kinds = [type(n).__name__ for n in tree.body]
+        assert kinds == ["FunctionDef", "Expr", "Delete"] and tree.body[0].name == "_hw_cell", gid
+        fn = tree.body[0]
+        parents = {id(c): n for n in ast.walk(fn) for c in ast.iter_child_nodes(n)}
+        stored = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store)}
+        stored |= {n.name for n in ast.walk(fn) if isinstance(n, ast.FunctionDef)}
+        stored |= {a.arg for n in ast.walk(fn) if isinstance(n, (ast.FunctionDef, ast.Lambda)) for a in n.args.args}
+        stored |= {(al.asname or al.name).split(".")[0] for n in ast.walk(fn)
+                   if isinstance(n, (ast.Import, ast.ImportFrom)) for al in n.names}
+        loaded = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+        ext = {x for x in loaded - stored if not x.startswith("_hw") and not hasattr(builtins, x)}
+        ext -= {"STUDENT_ID", "funcs"}
+        assert not ext & set(_GIVEN), f"{aid} {gid}: reads given data from the notebook"
+        calls = [n for n in ast.walk(fn) if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
+                 and (n.func.id in ext or n.func.id == "_hw_fun")]
+        for c in calls:
+            up = parents[id(c)]
+            assert isinstance(up, ast.Call) and getattr(up.func, "id", "") == "_hw_plain", \
+                f"{aid} {gid}: {c.func.id}(...) not taken as plain values"
+        coerced = set()
+        first = None
+        for k, n in enumerate(fn.body):
+            for c in ast.walk(n):
+                if isinstance(c, ast.Call) and isinstance(c.func, ast.Attribute) and c.func.attr == "update":
+                    coerced |= {e.value for e in ast.walk(c) if isinstance(e, ast.Constant) and isinstance(e.value, str)}
+                    first = k if first is None else first
+        values = ext - {c.func.id for c in calls}
+        assert values <= coerced, f"{aid} {gid}: {sorted(values - coerced)} not taken as plain values"
+        if values:  # the rebinding comes before anything but the helpers it needs
+            assert all(isinstance(n, (ast.Import, ast.FunctionDef)) for n in fn.body[:first]), gid
 
 
 # -- every variant is well posed ------------------------------------------------------------
@@ -593,13 +694,14 @@ def test_hw3_every_variant_has_its_boundaries_and_a_robust_design(factor):
 
 @pytest.mark.skipif("hw3" not in AIDS, reason="hw3 is not among FLIGHTDYN_HOMEWORK")
 def test_hw3_no_design_serves_two_variants():
-    """Question 4's design must lie within 0.003 of the variant's most-dihedral edge: at any
-    C_n_beta up to 0.15 the edges of two variants are further apart than that, so a design
-    copied from a classmate (or one fixed design) fails, although one design, C_l_beta
-    -0.05 at C_n_beta 0.14, is robust for every variant."""
-    for cn in (0.10, 0.125, 0.15):
+    """Question 4's design must lie within 0.003 (+1e-4 of slack) of the variant's
+    most-dihedral edge: at every C_n_beta the question allows (0.05-0.15) the edges of two
+    variants are further apart than that (they close in below 0.04), so a design copied
+    from a classmate (or one fixed design) fails, although one design, C_l_beta -0.05 at
+    C_n_beta 0.14, is robust for every variant."""
+    for cn in np.linspace(0.05, 0.15, 11):
         edges = sorted(_hw3_robust(_hw3_cond(f), cn)[0] for f in variants("hw3"))
-        assert min(np.diff(edges)) > 0.003, (cn, edges)
+        assert min(np.diff(edges)) > 0.0031, (cn, edges)
     for f in variants("hw3"):
         most, least = _hw3_robust(_hw3_cond(f), 0.14)
         assert most < -0.05 < least and -0.05 > most + 0.003  # the fixed_design cheat
