@@ -111,6 +111,15 @@ CHEATS = {
                    "    return m.period, m.t_half, m.n_half\n"
                    "T, t_half, n_half = decay(zeta, wn)\n"),
         }, ["q2_test", "q3_test"]),
+        # the constants by hand, x(t) by the package's closed form (one call)
+        "one_call_response": ({
+            "q6": ("def hand_response(zeta, wn, x0, xdot0, t):\n"
+                   "    wd = wn * np.sqrt(1 - zeta**2)\n"
+                   "    a1, a2 = np.linalg.solve([[1.0, 0.0], [-zeta * wn, wd]], [x0, xdot0])\n"
+                   "    x = fd.spring_mass_damper_response(zeta, wn, t, x0, xdot0)[0]\n"
+                   "    return a1, a2, x, np.hypot(a1, a2) * np.exp(-zeta * wn * t)\n"
+                   "a1, a2, x_hand, envelope = hand_response(zeta, wn, x0, xdot0, t)\n"),
+        }, ["q6_test"]),
         # a hand response 1 % off, and Question 7's check of it claimed clean: q7_test
         # recomputes max_diff from the student's x_hand
         "claimed_agreement": ({
