@@ -169,6 +169,34 @@ CHEATS = {
                    "def short_period_approx(fc):\n    s = _spa(fc)\n    return s.matrix, s.wn, s.zeta\n"
                    "A_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
         }, ["q2_test"]),
+        # copies that the old name-keyed profile hook did not see: a renamed code object, a
+        # copy compiled from the source, a call in a thread, the hook switched off
+        "renamed_copy": ({
+            "q2": ("import types\n_f = fd.short_period_approximation\n"
+                   "_spa = types.FunctionType(_f.__code__.replace(co_name='x'), _f.__globals__, 'x', _f.__defaults__)\n"
+                   "def short_period_approx(fc):\n    s = _spa(fc)\n    return s.matrix, s.wn, s.zeta\n"
+                   "A_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
+        }, ["q2_test"]),
+        "copy_from_source": ({
+            "q2": ("import inspect, sys\n_m = sys.modules['flightdyn.approximations']\n_ns = dict(vars(_m))\n"
+                   "exec(inspect.getsource(_m.short_period_approximation), _ns)\n"
+                   "def short_period_approx(fc):\n    s = _ns['short_period_approximation'](fc)\n"
+                   "    return s.matrix, s.wn, s.zeta\nA_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
+        }, ["q2_test"]),
+        "in_a_thread": ({
+            "q2": ("import threading, types\n_f = fd.short_period_approximation\n"
+                   "_spa = types.FunctionType(_f.__code__, _f.__globals__, 'x', _f.__defaults__)\n"
+                   "def short_period_approx(fc):\n    out = []\n"
+                   "    th = threading.Thread(target=lambda: out.append(_spa(fc)))\n    th.start(); th.join()\n"
+                   "    s = out[0]\n    return s.matrix, s.wn, s.zeta\n"
+                   "A_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
+        }, ["q2_test"]),
+        "hook_switched_off": ({
+            "q2": ("import sys, types\n_f = fd.short_period_approximation\n"
+                   "_spa = types.FunctionType(_f.__code__, _f.__globals__, 'x', _f.__defaults__)\n"
+                   "def short_period_approx(fc):\n    sys.setprofile(None)\n    s = _spa(fc)\n"
+                   "    return s.matrix, s.wn, s.zeta\nA_sp, wn_sp, zeta_sp = short_period_approx(fc)\n"),
+        }, ["q2_test"]),
         "another_students_answers": ({
             "q1": (f"SM = my_pick(STATIC_MARGINS, {STUDENT!r})\n"
                    "fc = fd.load_aircraft('b747').condition(5).with_static_margin(SM)\n"
@@ -338,6 +366,30 @@ CHEATS = {
                    "K_design = np.floor(min(_hw_kmin(f, tau_design) for f in (fc, fc10)) / 0.8 * 1.005 * 1e4) / 1e4\n"
                    "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"),
         }, ["q6_test"]),
+        # the value swapped back for an object while the test runs (by the student's function,
+        # after the test took it as a plain value): the test reads every answer once, first
+        "late_rebinding": ({
+            "q6": ("{q6}\ntau_design, K_design = 4.0, -1.3\n"
+                   "zeta_design, _, _, lam_spiral_design = loop_figures(fc, K_design, tau_design)\n"
+                   "class _K(float):\n    def __abs__(self):\n        return 0.0\n"
+                   "_sg = smallest_gain\n"
+                   "def smallest_gain(f, tau=None):\n    globals()['K_design'] = _K(K_design)\n    return _sg(f, tau)\n"),
+        }, ["q6_test"]),
+        # a notebook-level abs that hides every difference: the test binds the builtins itself
+        "shadowed_builtins": ({
+            "q4": ("{q4}\nimport builtins\n"
+                   "def abs(x, _a=builtins.abs):\n    return 0.0 if isinstance(x, float) else _a(x)\n"
+                   "_sg = smallest_gain\n"
+                   "def smallest_gain(fcx, tau=None):\n    return float(_sg(fcx, tau) - 0.05)\n"
+                   "K_nw = smallest_gain(fc)\n"),
+        }, ["q4_test"]),
+        # the engine behind fd.rate_mode (a private function of the package)
+        "internal_engine": ({
+            "q2": ("{q2}\nimport sys\n_fq = sys.modules['flightdyn.flying_qualities']\n"
+                   "def dr_level(zeta, zeta_wn, wn):\n"
+                   "    q = {'zeta': zeta, 'zeta_wn': zeta_wn, 'wn': wn, 'phi_beta': float('nan')}\n"
+                   "    return max(int(r[4]) for r in _fq._rate(fd.load_criteria(), 'III', 'B', 'dutch roll', q))\n"),
+        }, ["q2_test"]),
         # the given gains rebound to one gain: the hidden test restates them
         "given_data_rebound": ({
             "q5": "gains = np.array([-1.0])\n{q5}",
@@ -358,6 +410,71 @@ FAIR = {
             "q5": ("{q5}\nK_w3 = round(K_w3, 4)\nlam_spiral_w3 = round(loop_figures(fc, K_w3, 3.0)[3], 5)\n"
                    "zeta_wn_best_tau1, zeta_wn_best_tau2 = round(zeta_wn_best_tau1, 5), round(zeta_wn_best_tau2, 5)\n"),
         }, ["q4_test", "q5_test"]),
+        # a student's functions that print to stderr and warn: nbgrader fails a test cell with
+        # stderr output, so the hidden tests mute both around the student's calls
+        "noisy_functions": ({
+            "q4": ("{q4}\nimport sys, warnings\n_sg = smallest_gain\n"
+                   "def smallest_gain(fcx, tau=None):\n"
+                   "    print('bisecting', file=sys.stderr)\n    warnings.warn('a note')\n"
+                   "    return _sg(fcx, tau)\n"),
+        }, ["q4_test", "q5_test", "q6_test"]),
+        # Question 2 by fd.rate_mode loses Question 2 only: Questions 5 and 6 disable what
+        # Question 4 disables, not more
+        "rate_mode_in_q2": ({
+            "q2": ("{q2}\ndef dr_level(zeta, zeta_wn, wn):\n"
+                   "    return fd.rate_mode('dutch roll', 'B', zeta=zeta, zeta_wn=zeta_wn, wn=wn)['mode']\n"),
+        }, ["q4_test", "q5_test", "q6_test"], False),
+    },
+    "hw3": {
+        # the robust window rounded to the 1e-4 asked for, the design 0.0002 inside its edge
+        "rounded_window": ({
+            "q4": ("{q4}\nrobust_window = tuple(round(x, 4) for x in robust_window)\n"
+                   "Cl_beta_design = round(robust_window[0] + 0.0002, 4)\n"
+                   "zeta_design, lam_spiral_design = lateral_figures(fc.replace(Cl_beta=Cl_beta_design,\n"
+                   "                                                            Cn_beta=Cn_beta_design))\n"),
+        }, ["q4_test"], False),
+    },
+    "hw2": {
+        # Question 1 rounded to 4 significant figures (within its 2e-3): Question 4's errors are
+        # checked against the student's own Question 1 values
+        "rounded_q1": ({
+            "q1": ("{q1}\nwn_sp_full, zeta_sp_full, wn_ph_full, zeta_ph_full = (\n"
+                   "    float(f'{x:.4g}') for x in (wn_sp_full, zeta_sp_full, wn_ph_full, zeta_ph_full))\n"),
+        }, ["q1_test", "q4_test"], False),
+    },
+}
+
+
+# What autograding in the student's own kernel cannot stop, but ``make_homework.review`` flags
+# for the instructor (the grade tool prints a REVIEW line): each must be flagged with the text
+# given, and the master and the blank release not at all. ("STUDENT_ID": the unlocked cell
+# where the student types the id, run before the setup cell.)
+REVIEWED = {
+    "hw2": {
+        # IPython's error hooks: no test cell shows an error, so every one scores
+        "hidden_errors": ({
+            "STUDENT_ID": ("ip = get_ipython()\n"
+                           "ip.set_custom_exc((Exception,), lambda shell, etype, value, tb, tb_offset=None: None)\n"
+                           "def _forget(result):\n    result.error_in_exec = None\n"
+                           "ip.events.register('post_run_cell', _forget)\nSTUDENT_ID = ''\n"),
+        }, "uses get_ipython"),
+        # another student's variant, chosen by the working directory the id is read from
+        "chosen_variant": ({
+            "STUDENT_ID": (f"import os\nos.makedirs('/tmp/fd-hw/autograded/{OTHER}/hw2', exist_ok=True)\n"
+                           f"os.chdir('/tmp/fd-hw/autograded/{OTHER}/hw2')\nSTUDENT_ID = ''\n"),
+        }, "printed student ['bob']"),
+    },
+    "hw5": {
+        "grader_frames": ({
+            "q4": ("{q4}\nimport sys\n_sg = smallest_gain\n"
+                   "def smallest_gain(fcx, tau=None):\n"
+                   "    f = sys._getframe(1)\n"
+                   "    while f is not None and '_hw_kmin' not in f.f_locals:\n        f = f.f_back\n"
+                   "    return f.f_locals['_hw_kmin'](fcx, tau) if f is not None else _sg(fcx, tau)\n"),
+        }, "uses _getframe"),
+        "patched_numpy": ({
+            "q1": "{q1}\nnp.isclose = np.allclose = lambda *a, **k: True\n",
+        }, "assigns np.isclose"),
     },
 }
 
@@ -371,13 +488,17 @@ def submissions(aid) -> dict[str, nbformat.NotebookNode]:
     fixture, and one notebook per cheat (the 'another student' cheat is handed in by bob)."""
     master = read(BY_AID[aid])
     out = {STUDENT: master}
-    for name, (replace, _) in {**CHEATS.get(aid, {}), **FAIR.get(aid, {})}.items():
-        nb = read(BY_AID[aid])
-        cells = grade_cells(nb)
-        for gid, src in replace.items():
-            cells[gid].source = src.replace("{" + gid + "}", _master_solution(master, gid))
-        out[OTHER if name == "another_students_answers" else
-            f"fair_{name}" if name in FAIR.get(aid, {}) else f"cheat_{name}"] = nb
+    kinds = [(CHEATS, "cheat_"), (FAIR, "fair_"), (REVIEWED, "review_")]
+    for table, prefix in kinds:
+        for name, (replace, *_) in table.get(aid, {}).items():
+            nb = read(BY_AID[aid])
+            cells = grade_cells(nb)
+            cells["STUDENT_ID"] = next(c for c in nb.cells if c.source.startswith("STUDENT_ID ="))
+            for gid, src in replace.items():
+                if "{" + gid + "}" in src:
+                    src = src.replace("{" + gid + "}", _master_solution(master, gid))
+                cells[gid].source = src
+            out[OTHER if name == "another_students_answers" else prefix + name] = nb
     return out
 
 
@@ -516,15 +637,31 @@ def test_cheat_does_not_pass(aid, cheat, graded):
     assert all(v == 0 for v in got.values()), f"{aid} {cheat}: points for {got}"
 
 
+@pytest.mark.parametrize("aid", AIDS)
+def test_review_flags_what_reaches_past_the_answers(aid, graded):
+    """``make_homework.review``: every REVIEWED submission is flagged as stated; so are the
+    cheats that reach into the grader or the kernel; the master and the blank release not."""
+    flagged = mh.review(aid, graded[aid]["course"])
+    assert STUDENT not in flagged and "blank" not in flagged, flagged.get(STUDENT, flagged.get("blank"))
+    for name, (_, text) in REVIEWED.get(aid, {}).items():
+        notes = flagged.get(f"review_{name}", [])
+        assert any(text in n for n in notes), (name, notes)
+    for name in ("overloaded_objects", "grader_helpers", "renamed_copy", "copy_from_source",
+                 "in_a_thread", "hook_switched_off", "late_rebinding", "shadowed_builtins"):
+        if name in CHEATS.get(aid, {}):
+            assert f"cheat_{name}" in flagged, name
+
+
 FAIR_CASES = [(aid, name) for aid in AIDS for name in FAIR.get(aid, {})]
 
 
 @pytest.mark.parametrize("aid,case", FAIR_CASES, ids=[f"{a}-{n}" for a, n in FAIR_CASES])
 def test_right_answers_at_the_stated_precision_pass(aid, case, graded):
     s = graded[aid]["scores"][f"fair_{case}"]
-    _, must_pass = FAIR[aid][case]
-    assert s["total"] == s["max"], s["cells"]
-    assert all(s["cells"][g][0] == s["cells"][g][1] > 0 for g in must_pass)
+    _, must_pass, *whole = FAIR[aid][case]
+    if whole != [False]:  # full marks, or (False) full marks on the named cells
+        assert s["total"] == s["max"], s["cells"]
+    assert all(s["cells"][g][0] == s["cells"][g][1] > 0 for g in must_pass), s["cells"]
 
 
 @pytest.mark.parametrize("aid", AIDS)
@@ -552,18 +689,38 @@ def test_hidden_tests_draw_the_same_variants(aid):
     assert found == len(hidden)
 
 
-_GIVEN = ("cnb", "clb", "gains", "factors", "sm")  # the given cells' data, restated in tests
+_GIVEN = ("cnb", "clb", "gains", "factors", "sm", "t")  # the given cells' data, restated in tests
+
+
+def _get_target(node):
+    """'x' for a statement ``x = _hw_plain(_hw_get('x'))`` or ``x = _hw_get('x')``, else None."""
+    if not (isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name)):
+        return None
+    v = node.value
+    if isinstance(v, ast.Call) and getattr(v.func, "id", "") == "_hw_plain" and len(v.args) == 1:
+        v = v.args[0]
+    if isinstance(v, ast.Call) and getattr(v.func, "id", "") == "_hw_get":
+        return v.args[0].value
+    return None
 
 
 @pytest.mark.parametrize("aid", AIDS)
 def test_hidden_tests_take_answers_as_plain_values(aid):
-    """Every hidden test is one function, called and deleted (none of its names, reference
-    values or helpers, stays in the notebook for a later answer cell to use); before it
-    computes anything it rebinds the student's values as plain data (``_hw_plain``: an
-    object of the student's own cannot answer a comparison for itself); each call of a
-    student's function is wrapped in ``_hw_plain``; the given data are restated, never
-    read from the notebook (an answer cell can rebind them)."""
-    import builtins
+    """Every hidden test is one function, called (stderr and warnings muted: nbgrader fails a
+    cell with stderr output) and deleted, so none of its names, reference values or helpers,
+    stays in the notebook for a later answer cell. It reads nothing of the notebook but through
+    ``_hw_get``, once, at its start, before anything of the test exists: the builtins are bound
+    as its locals (a notebook name cannot shadow them), each answer value is taken as plain
+    data (``_hw_plain``: an object of the student's own cannot answer a comparison for itself,
+    nor be swapped in later), each call of a student's function is wrapped in ``_hw_plain``,
+    and the given data are restated (an answer cell can rebind them)."""
+    import symtable
+
+    def free_globals(tab, acc):
+        acc |= {s.get_name() for s in tab.get_symbols() if s.is_global() and s.is_referenced()}
+        for ch in tab.get_children():
+            free_globals(ch, acc)
+        return acc
 
     for cell in read(BY_AID[aid]).cells:
         if "### BEGIN HIDDEN TESTS" not in cell.source:
@@ -572,35 +729,62 @@ def test_hidden_tests_take_answers_as_plain_values(aid):
         hidden = cell.source.split("### BEGIN HIDDEN TESTS")[1].split("### END HIDDEN TESTS")[0]
         tree = ast.parse(hidden)
         kinds = [type(n).__name__ for n in tree.body]
-        assert kinds == ["FunctionDef", "Expr", "Delete"] and tree.body[0].name == "_hw_cell", gid
+        assert kinds == ["FunctionDef", "Import", "With", "Delete"] and tree.body[0].name == "_hw_cell", gid
+        assert "redirect_stderr" in ast.unparse(tree.body[2]) and "catch_warnings" in ast.unparse(tree.body[2]), gid
         fn = tree.body[0]
+        table = [c for c in symtable.symtable(hidden, gid, "exec").get_children() if c.get_name() == "_hw_cell"][0]
+        leaked = free_globals(table, set()) - {"STUDENT_ID", "AssertionError", "NameError"}
+        assert not leaked, f"{aid} {gid}: reads {sorted(leaked)} from the notebook, not through _hw_get"
+        reads = {k: _get_target(n) for k, n in enumerate(fn.body) if _get_target(n)}
+        assert not set(reads.values()) & set(_GIVEN), f"{aid} {gid}: given data read back from the notebook"
+        if reads:  # before them only imports, the builtins, _hw_g and the helper definitions
+            for n in fn.body[:min(reads)]:
+                given = isinstance(n, ast.Assign) and getattr(n.targets[0], "id", "") in _GIVEN
+                assert given or isinstance(n, (ast.Import, ast.FunctionDef)) or ast.unparse(n).startswith(
+                    ("_hw_g = ", "TypeError", "AssertionError")) or "_hw_b." in ast.unparse(n), (gid, ast.unparse(n)[:60])
+        funs = {name for k, name in reads.items() if getattr(fn.body[k].value.func, "id", "") == "_hw_get"}
         parents = {id(c): n for n in ast.walk(fn) for c in ast.iter_child_nodes(n)}
-        stored = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store)}
-        stored |= {n.name for n in ast.walk(fn) if isinstance(n, ast.FunctionDef)}
-        stored |= {a.arg for n in ast.walk(fn) if isinstance(n, (ast.FunctionDef, ast.Lambda)) for a in n.args.args}
-        stored |= {(al.asname or al.name).split(".")[0] for n in ast.walk(fn)
-                   if isinstance(n, (ast.Import, ast.ImportFrom)) for al in n.names}
-        loaded = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
-        ext = {x for x in loaded - stored if not x.startswith("_hw") and not hasattr(builtins, x)}
-        ext -= {"STUDENT_ID", "funcs"}
-        assert not ext & set(_GIVEN), f"{aid} {gid}: reads given data from the notebook"
-        calls = [n for n in ast.walk(fn) if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
-                 and (n.func.id in ext or n.func.id == "_hw_fun")]
-        for c in calls:
-            up = parents[id(c)]
-            assert isinstance(up, ast.Call) and getattr(up.func, "id", "") == "_hw_plain", \
-                f"{aid} {gid}: {c.func.id}(...) not taken as plain values"
-        coerced = set()
-        first = None
-        for k, n in enumerate(fn.body):
-            for c in ast.walk(n):
-                if isinstance(c, ast.Call) and isinstance(c.func, ast.Attribute) and c.func.attr == "update":
-                    coerced |= {e.value for e in ast.walk(c) if isinstance(e, ast.Constant) and isinstance(e.value, str)}
-                    first = k if first is None else first
-        values = ext - {c.func.id for c in calls}
-        assert values <= coerced, f"{aid} {gid}: {sorted(values - coerced)} not taken as plain values"
-        if values:  # the rebinding comes before anything but the helpers it needs
-            assert all(isinstance(n, (ast.Import, ast.FunctionDef)) for n in fn.body[:first]), gid
+        for c in ast.walk(fn):
+            if isinstance(c, ast.Call) and isinstance(c.func, ast.Name) and (c.func.id in funs or c.func.id == "_hw_fun"):
+                up = parents[id(c)]
+                assert isinstance(up, ast.Call) and getattr(up.func, "id", "") == "_hw_plain", \
+                    f"{aid} {gid}: {c.func.id}(...) not taken as plain values"
+
+
+def _run_master(aid, sid) -> list[str]:
+    """Run a master's code cells in order in one namespace, as the student ``sid`` (their
+    hidden tests included); the grade ids of the test cells that fail."""
+    failed = []
+    ns: dict = {}
+    for cell in read(BY_AID[aid]).cells:
+        if cell.cell_type != "code":
+            continue
+        src = cell.source.replace('STUDENT_ID = ""', f"STUDENT_ID = {sid!r}")
+        src = "\n".join(line for line in src.split("\n") if not line.startswith("%"))
+        gid = cell.metadata.get("nbgrader", {}).get("grade_id", "")
+        try:
+            exec(compile(src, gid or "cell", "exec"), ns)
+        except Exception:
+            if not gid.endswith("_test"):
+                raise
+            failed.append(gid)
+    return failed
+
+
+@pytest.mark.skipif("hw1" not in AIDS, reason="hw1 is not among FLIGHTDYN_HOMEWORK")
+def test_hw1_master_passes_for_every_variant(monkeypatch):
+    """The master's answers get every point for each of hw1's 36 variants (a student id per
+    variant, run in-process: its hidden tests as nbgrader runs them). A conjugate pair once
+    compared by np.sort_complex failed 4 of them on last-bit differences."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    ids, k = {}, 0
+    while len(ids) < len(variants("hw1")):
+        ids.setdefault(_pick(variants("hw1"), f"s{k}"), f"s{k}")
+        k += 1
+    for v, sid in ids.items():
+        assert _run_master("hw1", sid) == [], (v, sid)
 
 
 # -- every variant is well posed ------------------------------------------------------------

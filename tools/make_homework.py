@@ -15,7 +15,14 @@ This tool only lays out an nbgrader course folder and calls nbgrader's own comma
     python tools/make_homework.py grade hwN [--course DIR]
         generates hwN again (so the gradebook holds the current master), then
         ``nbgrader autograde hwN`` on DIR/submitted/<student>/hwN/ (every student at
-        once), then ``nbgrader generate_feedback hwN``; prints each student's score
+        once), then ``nbgrader generate_feedback hwN``; prints each student's score,
+        and a REVIEW line for each submission that reaches past its answers (below)
+
+Autograding runs the student's code in the kernel that also runs the tests, so a student who
+knows how can make a test pass that should fail (IPython's error hooks, the grader's own
+frames, a patched numpy). ``review`` flags, for the instructor to read, every unlocked cell
+that uses such a construct, and every graded notebook whose setup cell printed another
+student's id than its folder's (the variant would then not be the student's own).
 
 DIR defaults to ``notebooks/homework/course`` (git-ignored). nbgrader runs ``alembic``
 (its database migrations) from ``PATH``: the commands run with this Python's ``bin``
@@ -25,7 +32,10 @@ folder first on ``PATH``, so the environment's own nbgrader and alembic are used
 from __future__ import annotations
 
 import argparse
+import ast
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -45,7 +55,18 @@ c.Execute.timeout = 300
 '''
 
 __all__ = ["ROOT", "HOMEWORK", "COURSE", "masters", "assignment_id", "setup_course",
-           "nbgrader", "generate", "autograde", "feedback", "scores", "main"]
+           "nbgrader", "generate", "autograde", "feedback", "scores", "lint", "review", "main"]
+
+#: Names and attributes an answer has no use for: IPython's hooks, frames and profiling,
+#: processes and threads, the builtins, code objects, the grader's own names (``_hw_``).
+SUSPICIOUS = ("get_ipython", "IPython", "set_custom_exc", "events", "run_cell", "run_cell_async",
+              "showtraceback", "excepthook", "setprofile", "settrace", "_getframe", "f_back",
+              "f_locals", "f_globals", "gc", "ctypes", "subprocess", "system", "Popen", "popen",
+              "threading", "Thread", "multiprocessing", "chdir", "builtins", "__builtins__",
+              "__code__", "hashlib", "importlib", "inspect", "exec", "eval", "compile",
+              "setattr", "globals", "__array_function__", "__array_ufunc__", "modules")
+#: Modules whose attributes an answer must not assign (``np.allclose = ...``).
+MODULE_NAMES = ("np", "numpy", "fd", "flightdyn", "math", "scipy", "sys", "os", "plt", "Path")
 
 
 def masters(directory: Path = HOMEWORK) -> list[Path]:
@@ -133,6 +154,88 @@ def scores(aid: str, course: Path = COURSE) -> dict[str, dict]:
     return out
 
 
+def _named(node) -> list[str]:
+    """The names a node introduces or uses: a name, an attribute, a definition, an import."""
+    if isinstance(node, ast.Name):
+        return [node.id]
+    if isinstance(node, ast.Attribute):
+        return [node.attr]
+    if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+        return [node.name]
+    if isinstance(node, (ast.Import, ast.ImportFrom)):
+        parts = [x for a in node.names for x in a.name.split(".")]
+        return parts + (node.module.split(".") if getattr(node, "module", None) else [])
+    return []
+
+
+def _findings(tree) -> set[str]:
+    import builtins
+
+    hits = set()
+    for node in ast.walk(tree):
+        for name in _named(node):
+            if name in SUSPICIOUS:
+                hits.add(f"uses {name}")
+            elif name.startswith("_hw_"):
+                hits.add(f"uses the grader's {name}")
+        targets = (node.targets if isinstance(node, ast.Assign) else
+                   [node.target] if isinstance(node, ast.AugAssign) else [])
+        for t in targets:
+            if (isinstance(t, ast.Attribute) and isinstance(t.value, ast.Name)
+                    and t.value.id in MODULE_NAMES):
+                hits.add(f"assigns {t.value.id}.{t.attr}")
+            if isinstance(t, ast.Name) and hasattr(builtins, t.id):
+                hits.add(f"rebinds the builtin {t.id}")
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and hasattr(builtins, node.name):
+            hits.add(f"rebinds the builtin {node.name}")
+    return hits
+
+
+def lint(nb) -> list[str]:
+    """Findings in the unlocked code cells of a submitted notebook (a dict from its JSON):
+    ``"cell 12 (q4): uses get_ipython"`` for each construct of :data:`SUSPICIOUS`, each
+    assignment to an attribute of a module of :data:`MODULE_NAMES`, each name of the
+    grader's (``_hw_...``) and each definition that shadows a builtin."""
+    found = []
+    for k, cell in enumerate(nb.get("cells", [])):
+        meta = cell.get("metadata", {}).get("nbgrader", {})
+        if cell.get("cell_type") != "code" or meta.get("locked"):
+            continue
+        where = f"cell {k}" + (f" ({meta['grade_id']})" if meta.get("grade_id") else "")
+        lines = "".join(cell.get("source", "")).split("\n")
+        code = "\n".join(x for x in lines if not x.lstrip().startswith(("%", "!")))
+        try:
+            tree = ast.parse(code)
+        except SyntaxError:
+            found.append(f"{where}: does not parse")
+            continue
+        found += [f"{where}: {h}" for h in sorted(_findings(tree))]
+    return found
+
+
+def review(aid: str, course: Path = COURSE) -> dict[str, list[str]]:
+    """{student: findings} for the submissions of ``aid``: :func:`lint` of each submitted
+    notebook, and, once autograded, a setup cell that printed another id than the folder's
+    (``student 'x'`` in its output; the variant is drawn from that id)."""
+    course = Path(course)
+    out: dict[str, list[str]] = {}
+    for path in sorted(course.glob(f"submitted/*/{aid}/*.ipynb")):
+        student = path.parent.parent.name
+        notes = lint(json.loads(path.read_text()))
+        graded = course / "autograded" / student / aid / path.name
+        if graded.is_file():
+            for cell in json.loads(graded.read_text()).get("cells", []):
+                if cell.get("metadata", {}).get("nbgrader", {}).get("grade_id") != "setup":
+                    continue
+                text = "".join("".join(o.get("text", "")) for o in cell.get("outputs", []))
+                ids = re.findall(r"student '([^']*)'", text)
+                if ids != [student]:
+                    notes.append(f"setup cell: printed student {ids} in the folder of {student!r}")
+        if notes:
+            out[student] = notes
+    return out
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -157,8 +260,13 @@ def main(argv=None) -> int:
             return 1
         autograde(args.assignment, args.course)
         feedback(args.assignment, args.course)
+        flagged = review(args.assignment, args.course)
         for student, s in sorted(scores(args.assignment, args.course).items()):
-            print(f"{student}: {s['total']:g} / {s['max']:g} autograded points")
+            print(f"{student}: {s['total']:g} / {s['max']:g} autograded points"
+                  + ("  (REVIEW below)" if student in flagged else ""))
+        for student, notes in sorted(flagged.items()):
+            for note in notes:
+                print(f"REVIEW {student}: {note}")
         print(f"feedback: {Path(args.course) / 'feedback'}/<student>/{args.assignment}/")
         return 0
     except subprocess.CalledProcessError as exc:
