@@ -23,6 +23,7 @@ import ast
 import concurrent.futures
 import hashlib
 import importlib.util
+import json
 import os
 import re
 import time
@@ -490,16 +491,30 @@ def submissions(aid) -> dict[str, nbformat.NotebookNode]:
     out = {STUDENT: master}
     kinds = [(CHEATS, "cheat_"), (FAIR, "fair_"), (REVIEWED, "review_")]
     for table, prefix in kinds:
-        for name, (replace, *_) in table.get(aid, {}).items():
-            nb = read(BY_AID[aid])
-            cells = grade_cells(nb)
-            cells["STUDENT_ID"] = next(c for c in nb.cells if c.source.startswith("STUDENT_ID ="))
-            for gid, src in replace.items():
-                if "{" + gid + "}" in src:
-                    src = src.replace("{" + gid + "}", _master_solution(master, gid))
-                cells[gid].source = src
-            out[OTHER if name == "another_students_answers" else prefix + name] = nb
+        for name, (replace, *rest) in table.get(aid, {}).items():
+            if table is REVIEWED and not _needs_grading(rest[0]):
+                continue  # lint alone flags it (test_review_flags_what_reaches_past_the_answers)
+            out[OTHER if name == "another_students_answers" else prefix + name] = \
+                _submission(aid, master, replace)
     return out
+
+
+def _needs_grading(text) -> bool:
+    """A REVIEWED case that ``review`` can flag only from the graded notebook."""
+    return text.startswith("printed student")
+
+
+def _submission(aid, master, replace) -> nbformat.NotebookNode:
+    """The master with the cells of ``replace`` ({grade id or "STUDENT_ID": source}; "{q4}"
+    in a source stands for the master's own solution of q4)."""
+    nb = read(BY_AID[aid])
+    cells = grade_cells(nb)
+    cells["STUDENT_ID"] = next(c for c in nb.cells if c.source.startswith("STUDENT_ID ="))
+    for gid, src in replace.items():
+        if "{" + gid + "}" in src:
+            src = src.replace("{" + gid + "}", _master_solution(master, gid))
+        cells[gid].source = src
+    return nb
 
 
 def _glob(aids) -> str:
@@ -643,8 +658,12 @@ def test_review_flags_what_reaches_past_the_answers(aid, graded):
     cheats that reach into the grader or the kernel; the master and the blank release not."""
     flagged = mh.review(aid, graded[aid]["course"])
     assert STUDENT not in flagged and "blank" not in flagged, flagged.get(STUDENT, flagged.get("blank"))
-    for name, (_, text) in REVIEWED.get(aid, {}).items():
-        notes = flagged.get(f"review_{name}", [])
+    master = read(BY_AID[aid])
+    for name, (replace, text) in REVIEWED.get(aid, {}).items():
+        if _needs_grading(text):
+            notes = flagged.get(f"review_{name}", [])
+        else:
+            notes = mh.lint(json.loads(nbformat.writes(_submission(aid, master, replace))))
         assert any(text in n for n in notes), (name, notes)
     for name in ("overloaded_objects", "grader_helpers", "renamed_copy", "copy_from_source",
                  "in_a_thread", "hook_switched_off", "late_rebinding", "shadowed_builtins"):
@@ -783,8 +802,11 @@ def test_hw1_master_passes_for_every_variant(monkeypatch):
     while len(ids) < len(variants("hw1")):
         ids.setdefault(_pick(variants("hw1"), f"s{k}"), f"s{k}")
         k += 1
+    import matplotlib.pyplot as plt
+
     for v, sid in ids.items():
         assert _run_master("hw1", sid) == [], (v, sid)
+        plt.close("all")  # Question 6 plots
 
 
 # -- every variant is well posed ------------------------------------------------------------
