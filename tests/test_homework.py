@@ -671,6 +671,20 @@ def test_review_flags_what_reaches_past_the_answers(aid, graded):
             assert f"cheat_{name}" in flagged, name
 
 
+@pytest.mark.skipif("hw1" not in AIDS, reason="hw1 is not among FLIGHTDYN_HOMEWORK")
+def test_feedback_shows_no_hidden_test(graded):
+    """nbgrader's feedback (``make grade``) of a submission whose hidden tests fail: the test
+    cells without their hidden part (the course config's ClearHiddenTests) and each failure
+    as its message alone, so the students never see the tests' code, names or extra inputs
+    (by default nbgrader's feedback shows the hidden tests)."""
+    course = graded["hw1"]["course"]
+    mh.feedback("hw1", course)
+    html = next((course / "feedback" / "cheat_one_call_roots" / "hw1").glob("*.html")).read_text()
+    assert "a shortcut this question does not allow was called" in html  # the failure, said
+    for secret in ("BEGIN HIDDEN TESTS", "_hw_forbid", "_hw_pick", "_hw_roots", "second_order_roots(_hw"):
+        assert secret not in html, secret
+
+
 FAIR_CASES = [(aid, name) for aid in AIDS for name in FAIR.get(aid, {})]
 
 
@@ -748,7 +762,7 @@ def test_hidden_tests_take_answers_as_plain_values(aid):
         hidden = cell.source.split("### BEGIN HIDDEN TESTS")[1].split("### END HIDDEN TESTS")[0]
         tree = ast.parse(hidden)
         kinds = [type(n).__name__ for n in tree.body]
-        assert kinds == ["FunctionDef", "Import", "With", "Delete"] and tree.body[0].name == "_hw_cell", gid
+        assert kinds == ["FunctionDef", "Import", "With", "Delete", "Assert"] and tree.body[0].name == "_hw_cell", gid
         assert "redirect_stderr" in ast.unparse(tree.body[2]) and "catch_warnings" in ast.unparse(tree.body[2]), gid
         fn = tree.body[0]
         table = [c for c in symtable.symtable(hidden, gid, "exec").get_children() if c.get_name() == "_hw_cell"][0]

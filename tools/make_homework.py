@@ -52,6 +52,11 @@ c = get_config()  # noqa: F821  (written by tools/make_homework.py)
 c.CourseDirectory.course_id = "flightdyn"
 c.CourseDirectory.root = {root!r}
 c.Execute.timeout = 300
+# the feedback shows each test cell without its hidden part: the students do not see the
+# tests' code, names and extra inputs (a failing hidden assert still shows its message)
+from nbgrader.preprocessors import ClearHiddenTests, GetGrades  # noqa: E402
+from nbconvert.preprocessors import CSSHTMLHeaderPreprocessor  # noqa: E402
+c.GenerateFeedback.preprocessors = [ClearHiddenTests, GetGrades, CSSHTMLHeaderPreprocessor]
 '''
 
 __all__ = ["ROOT", "HOMEWORK", "COURSE", "masters", "assignment_id", "setup_course",
