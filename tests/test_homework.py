@@ -784,6 +784,20 @@ def test_hidden_tests_take_answers_as_plain_values(aid):
                     f"{aid} {gid}: {c.func.id}(...) not taken as plain values"
 
 
+@pytest.mark.parametrize("aid", AIDS)
+def test_hidden_tests_hold_their_shared_parts(aid):
+    """Every hidden test holds the shared parts as ``make_homework.sync`` writes them (the
+    helpers of tools/hidden_test_parts.py, this master's own helpers as in its first test
+    cell, the builtins the test uses, the closing lines), so that a shared helper has one
+    copy to edit; and ``sync`` does restore a helper edited in one cell only."""
+    nb = read(BY_AID[aid])
+    assert mh.sync(nb) == [], f"{aid}: run python tools/make_homework.py sync"
+    cell = next(c for c in nb.cells if "def _hw_plain(x):" in c.source)
+    plain = cell.source
+    cell.source = plain.replace("if x is None:", "if x is None or x == 0:", 1)
+    assert mh.sync(nb) == [cell.metadata["nbgrader"]["grade_id"]] and cell.source == plain
+
+
 def _run_master(aid, sid) -> list[str]:
     """Run a master's code cells in order in one namespace, as the student ``sid`` (their
     hidden tests included); the grade ids of the test cells that fail."""
@@ -805,7 +819,7 @@ def _run_master(aid, sid) -> list[str]:
 
 
 @pytest.mark.skipif("hw1" not in AIDS, reason="hw1 is not among FLIGHTDYN_HOMEWORK")
-def test_hw1_master_passes_for_every_variant(monkeypatch):
+def test_hw1_master_passes_for_every_variant():
     """The master's answers get every point for each of hw1's 36 variants (a student id per
     variant, run in-process: its hidden tests as nbgrader runs them). A conjugate pair once
     compared by np.sort_complex failed 4 of them on last-bit differences."""

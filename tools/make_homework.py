@@ -12,6 +12,10 @@ This tool only lays out an nbgrader course folder and calls nbgrader's own comma
         ``nbgrader generate_assignment <hwN> --force``: the student version is
         DIR/release/<hwN>/<master name>.ipynb (solutions and hidden tests removed,
         outputs cleared; nbgrader validates the cell metadata on the way)
+    python tools/make_homework.py sync [hw1 hw4 ...]
+        writes the hidden tests' shared parts (``tools/hidden_test_parts.py``: the helpers,
+        the builtins binding, the closing lines) into every test cell of the masters, in
+        place; prints the cells it changed (review the diff, commit)
     python tools/make_homework.py grade hwN [--course DIR]
         generates hwN again (so the gradebook holds the current master), then
         ``nbgrader autograde hwN`` on DIR/submitted/<student>/hwN/ (every student at
@@ -33,12 +37,15 @@ from __future__ import annotations
 
 import argparse
 import ast
+import builtins
 import json
 import os
 import re
+import runpy
 import shutil
 import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -60,7 +67,8 @@ c.GenerateFeedback.preprocessors = [ClearHiddenTests, GetGrades, CSSHTMLHeaderPr
 '''
 
 __all__ = ["ROOT", "HOMEWORK", "COURSE", "masters", "assignment_id", "setup_course",
-           "nbgrader", "generate", "autograde", "feedback", "scores", "lint", "review", "main"]
+           "nbgrader", "generate", "autograde", "feedback", "scores", "lint", "review", "sync",
+           "main"]
 
 #: Names and attributes an answer has no use for: IPython's hooks, frames and profiling,
 #: processes and threads, the builtins, code objects, the grader's own names (``_hw_``).
@@ -241,17 +249,134 @@ def review(aid: str, course: Path = COURSE) -> dict[str, list[str]]:
     return out
 
 
+# -- the hidden tests' shared parts ----------------------------------------------------------
+PARTS = Path(__file__).with_name("hidden_test_parts.py")
+BEGIN_HIDDEN, END_HIDDEN = "### BEGIN HIDDEN TESTS\n", "### END HIDDEN TESTS"
+
+
+def _parts() -> tuple[dict[str, str], str, tuple[str, ...]]:
+    """({helper name: source at column 0}, FOOTER, UNBOUND) of hidden_test_parts.py."""
+    text = PARTS.read_text()
+    lines = text.splitlines()
+    helpers = {n.name: _source(lines, n, 0) for n in ast.parse(text).body
+               if isinstance(n, ast.FunctionDef)}
+    names = runpy.run_path(str(PARTS))
+    return helpers, names["FOOTER"], tuple(names["UNBOUND"])
+
+
+def _source(lines, node, col) -> str:
+    """A definition's lines (its decorators included), moved from column ``col`` to 0."""
+    start = min([node.lineno] + [d.lineno for d in node.decorator_list])
+    return "\n".join(line[col:] for line in lines[start - 1:node.end_lineno]) + "\n"
+
+
+def _replace(lines, edits) -> list[str]:
+    """``lines`` with each (first line, last line, new lines) edit applied (1-based)."""
+    for first, last, new in sorted(edits, key=lambda e: -e[0]):
+        lines[first - 1:last] = new
+    return lines
+
+
+def _binding(names, indent) -> list[str]:
+    """The statement binding ``names`` to the builtins (``_hw_b``), wrapped at 100."""
+    lhs = textwrap.wrap(", ".join(names), 100 - indent - 2)
+    rhs = textwrap.wrap(", ".join("_hw_b." + n for n in names), 100 - indent - 5)
+    pad = " " * indent
+    out = [pad + "(" + lhs[0]] + [pad + " " + line for line in lhs[1:]]
+    out[-1] += ") = ("
+    out += [pad + "    " + line for line in rhs]
+    out[-1] += ")"
+    return out
+
+
+def _sync_hidden(hidden: str, gid: str, helpers: dict, local: dict, footer: str,
+                 unbound: tuple) -> str:
+    """One hidden test with the shared parts written in (``local``: this master's own
+    helpers, {name: source} from its first test cell that defines each)."""
+    tree = ast.parse(hidden)
+    fn = tree.body[0] if tree.body else None
+    if not (isinstance(fn, ast.FunctionDef) and fn.name == "_hw_cell"):
+        raise ValueError(f"{gid}: the hidden test does not start with def _hw_cell()")
+    lines = hidden.splitlines()
+    edits, seen = [], set()
+    for node in fn.body:
+        if isinstance(node, ast.FunctionDef) and node.name.startswith("_hw_"):
+            own = _source(lines, node, node.col_offset)
+            src = helpers.get(node.name) or local.setdefault(node.name, own)
+            start = min([node.lineno] + [d.lineno for d in node.decorator_list])
+            edits.append((start, node.end_lineno,
+                          textwrap.indent(src, " " * node.col_offset).splitlines()))
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):  # an import restated: dropped
+            key = ast.dump(node)
+            if key in seen:
+                edits.append((node.lineno, node.end_lineno, []))
+            seen.add(key)
+    lines = _replace(lines, edits)
+    fn = ast.parse("\n".join(lines)).body[0]
+    binding = [n for n in fn.body if isinstance(n, ast.Assign) and "_hw_b." in ast.unparse(n.value)
+               and "globals()" not in ast.unparse(n.value)]
+    if len(binding) != 1:
+        raise ValueError(f"{gid}: expected one statement binding the builtins (= _hw_b.<name>)")
+    used = {n.id for n in ast.walk(fn) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+    names = sorted(used & set(vars(builtins)) - set(unbound), key=lambda n: (n[0].islower(), n))
+    b = binding[0]
+    lines = _replace(lines, [(b.lineno, b.end_lineno, _binding(names, b.col_offset))])
+    text = "\n".join(lines) + "\n"
+    end = text.index("\nimport contextlib as _hw_ctx") + 1
+    return text[:end] + footer
+
+
+def sync(nb) -> list[str]:
+    """Write the hidden tests' shared parts into every test cell of a master, in place.
+
+    Each helper of :mod:`hidden_test_parts` (``_hw_plain``, ``_hw_get``, ``_hw_me``,
+    ``_hw_pick``, ``_hw_forbid``) defined in a hidden test becomes that module's text; a
+    helper of this master's own (``_hw_kmin``, ...) becomes its text in the first test cell
+    that defines it; an import restated inside ``_hw_cell`` is dropped; the builtins binding
+    lists the builtins the test uses (from its code, less ``UNBOUND``); the lines after
+    ``_hw_cell`` become ``FOOTER``. Returns the grade ids of the cells that changed.
+    """
+    helpers, footer, unbound = _parts()
+    local: dict[str, str] = {}
+    changed = []
+    for cell in nb.cells:
+        if BEGIN_HIDDEN not in cell.source:
+            continue
+        gid = cell.metadata.get("nbgrader", {}).get("grade_id", "?")
+        head, rest = cell.source.split(BEGIN_HIDDEN, 1)
+        hidden, tail = rest.split(END_HIDDEN, 1)
+        new = _sync_hidden(hidden, gid, helpers, local, footer, unbound)
+        if new != hidden:
+            cell.source = head + BEGIN_HIDDEN + new + END_HIDDEN + tail
+            changed.append(gid)
+    return changed
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     gen = sub.add_parser("generate", help="nbgrader generate_assignment for the masters")
     gen.add_argument("which", nargs="*", help="assignment ids (hw1 ...); default: all")
+    syn = sub.add_parser("sync", help="write the hidden tests' shared parts into the masters")
+    syn.add_argument("which", nargs="*", help="assignment ids (hw1 ...); default: all")
     grade = sub.add_parser("grade", help="nbgrader autograde + generate_feedback")
     grade.add_argument("assignment", help="assignment id, e.g. hw4")
     for p in (gen, grade):
         p.add_argument("--course", type=Path, default=COURSE, help="course folder")
     args = parser.parse_args(argv)
     try:
+        if args.command == "sync":
+            import nbformat
+
+            for path in masters():
+                if args.which and assignment_id(path) not in args.which:
+                    continue
+                nb = nbformat.read(path, as_version=4)
+                changed = sync(nb)
+                if changed:
+                    nbformat.write(nb, path)
+                print(f"{assignment_id(path)}: " + (", ".join(changed) or "in sync"))
+            return 0
         if args.command == "generate":
             for aid, path in generate(args.course, args.which or None).items():
                 print(f"{aid}: {path}")
