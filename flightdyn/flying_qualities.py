@@ -41,6 +41,10 @@ Rules where a mode does not have the character its criterion assumes
   (Level 3 if at least 55 s, else beyond Level 3).
 * A mode left with a single real root (the short period and phugoid when a third
   oscillatory mode takes their partners, Fig. 5.7) is rated as a double root at lambda.
+  The **third oscillatory** pair itself is a long-period oscillation: it is rated by the
+  phugoid's criteria (MIL-F-8785C 3.2.1.2: damping, or the time to double when it
+  diverges), as a mode of its own (``levels['third oscillatory']``), so an airplane with
+  a divergent third oscillation is beyond Level 3 like one with a divergent phugoid.
 * A coupled **roll-spiral** oscillation (no separate roll and spiral roots) is rated by
   MIL-F-8785C 3.3.1.4, as data in the criteria file (``roll_spiral_zeta_wn``): not
   permitted in Category A (beyond Level 3); in Categories B and C the product
@@ -108,6 +112,10 @@ __all__ = [
 MODES = ("short period", "phugoid", "dutch roll", "roll", "spiral")
 LONGITUDINAL_MODES = MODES[:2]
 LATERAL_MODES = MODES[2:]
+#: The long-period oscillation that forms when a short-period root couples with a phugoid
+#: root (Fig. 5.7): rated by the phugoid's criteria (MIL-F-8785C 3.2.1.2), under its name.
+THIRD_OSCILLATORY = "third oscillatory"
+_TABLE_ORDER = (*LONGITUDINAL_MODES, THIRD_OSCILLATORY, *LATERAL_MODES)
 #: Flight-phase categories of MIL-F-8785C.
 CATEGORIES = ("A", "B", "C")
 #: The level number used for "beyond Level 3" (worse than every Level 3 limit).
@@ -507,11 +515,48 @@ class FlyingQualities:
 
     @property
     def levels(self) -> dict[str, int]:
-        """Level of each mode (the worst of its criteria), in :data:`MODES` order."""
+        """Level of each mode (the worst of its criteria), in :data:`MODES` order (a third
+        oscillatory mode after the phugoid)."""
         out = {}
         for c in self.criteria:
             out[c.mode] = max(out.get(c.mode, 1), c.level)
-        return {m: out[m] for m in MODES if m in out}
+        return {m: out[m] for m in _TABLE_ORDER if m in out}
+
+    def levels_named(self, modes) -> dict[str, int]:
+        """The levels keyed by the names another naming gives the same roots.
+
+        A sweep names a plant's roots as it tracks them from the nominal value
+        (:func:`flightdyn.loci.tracked_modes`), which can differ from the names of
+        :func:`flightdyn.modes` that this rating uses (at condition 9 with SM = -0.04 the
+        sweep's phugoid is this rating's third oscillatory pair). Each root of ``modes``
+        takes the level of the rated mode whose root it is (the nearest; a coupled
+        roll-spiral that of its roll and spiral entries), and each name the worst of its
+        roots: what a display that shows ``modes`` lists beside them.
+
+        Parameters
+        ----------
+        modes : sequence of Mode
+            The same plant's modes under the other names (one axis or both).
+
+        Returns
+        -------
+        dict
+            {name: level} in the order of ``modes`` (4: beyond Level 3); {} if no mode is
+            rated.
+        """
+        lv = self.levels
+        rated = [(complex(m.eigenvalue), lv.get("roll" if m.name == "roll-spiral" else m.name))
+                 for m in self.modes]
+        rated = [(z, level) for z, level in rated if level is not None]
+        out: dict[str, int] = {}
+        if not rated:
+            return out
+        for m in modes:
+            z = complex(m.eigenvalue)
+            # the nearest rated root (a pair is held by one root: compare both signs of Im)
+            level = min(rated, key=lambda r: min(abs(r[0] - z), abs(r[0] - z.conjugate())))[1]
+            out[m.name] = max(out.get(m.name, 1), level)
+        return out
 
     @property
     def level(self) -> int:
@@ -520,15 +565,16 @@ class FlyingQualities:
 
     def limiting(self, mode: str) -> Criterion:
         """The criterion that sets the mode's level (the first of the worst)."""
-        _check_text(mode, "mode", MODES)
+        _check_text(mode, "mode", _TABLE_ORDER)
         crit = [c for c in self.criteria if c.mode == mode]
         if not crit:
-            raise InputError(f"mode: {mode!r} is not rated; expected one of {MODES}")
+            raise InputError(f"mode: {mode!r} is not rated here; rated: "
+                             f"{', '.join(self.levels)}")
         return max(crit, key=lambda c: c.level)
 
     def criterion(self, mode: str, quantity: str) -> Criterion:
         """The criterion on ``quantity`` of ``mode``."""
-        _check_text(mode, "mode", MODES)
+        _check_text(mode, "mode", _TABLE_ORDER)
         _check_text(quantity, "quantity")
         for c in self.criteria:
             if c.mode == mode and c.quantity == quantity:
@@ -879,9 +925,14 @@ def _quantities(fc: FlightCondition, lon_modes, lat_modes):
     q: dict[str, dict] = {}
     notes = []
     na = n_alpha(fc)
-    if _group(lon_modes, "third oscillatory"):
+    third = _group(lon_modes, THIRD_OSCILLATORY)
+    if third:
         notes.append("third oscillatory mode: the short period and phugoid are single "
-                     "real roots, each rated as a double root (module notes)")
+                     "real roots, each rated as a double root; the third oscillatory pair "
+                     "by the phugoid's criteria (module notes)")
+        wn, zeta, zwn, t2 = _second_order(*_pair_of(third))
+        q[THIRD_OSCILLATORY] = {"wn": float(wn), "zeta": float(zeta), "zeta_wn": float(zwn),
+                                "t_double": float(t2)}
     for name in LONGITUDINAL_MODES:
         group = _group(lon_modes, name)
         if not group:
@@ -1003,10 +1054,11 @@ def flying_qualities(fc: FlightCondition, category: str | None = None,
     lat_modes = modes(lateral(fc).scaled()) if axis != "longitudinal" else ()
     q, phi_beta, notes = _quantities(fc, lon_modes, lat_modes)
     out = []
-    for mode in MODES:
+    for mode in _TABLE_ORDER:
         if mode not in q:
             continue
-        for c, lim, value, bounds, level in _rate(spec, cls, cat, mode, q[mode]):
+        rated_as = "phugoid" if mode == THIRD_OSCILLATORY else mode  # MIL-F-8785C 3.2.1.2
+        for c, lim, value, bounds, level in _rate(spec, cls, cat, rated_as, q[mode]):
             d = _decimals(c.quantity)
             b = tuple((float(lo), float(hi)) for lo, hi in bounds)
             out.append(Criterion(mode, c.quantity, float(value),
@@ -1239,6 +1291,13 @@ def _plants(fc, axis, names, grids):
     return np.array(out)
 
 
+def _level_of(levels: dict, mode: str) -> int:
+    """A mode's level in ``levels`` (FlyingQualities.levels); a mode missing from it is
+    beyond Level 3 (it lost its character), except the third oscillatory mode, which
+    exists only where it forms: elsewhere it limits nothing (Level 1)."""
+    return levels.get(mode, 1 if mode == THIRD_OSCILLATORY else BEYOND_LEVEL_3)
+
+
 def _levels_stack(fc, axis, names, grids, cls, cat, spec):
     """{mode: (M,) levels} at every point, vectorised, with fd.flying_qualities for the
     points whose mode character is not clear-cut from the eigenvalues."""
@@ -1252,7 +1311,7 @@ def _levels_stack(fc, axis, names, grids, cls, cat, spec):
     irregular = near.any(axis=1) | (pair.sum(axis=1) != 2) if axis == "lateral" else \
         near.any(axis=1) | (pair.sum(axis=1) != 4)
     out = {mode: np.zeros(m, dtype=int) for mode in
-           (LATERAL_MODES if axis == "lateral" else LONGITUDINAL_MODES)}
+           (LATERAL_MODES if axis == "lateral" else (*LONGITUDINAL_MODES, THIRD_OSCILLATORY))}
     if axis == "lateral":
         # regular: one pair (Dutch roll), the smaller real root the spiral, the other the roll
         key = np.where(pair, np.inf, np.abs(lam.real))
@@ -1290,15 +1349,15 @@ def _levels_stack(fc, axis, names, grids, cls, cat, spec):
                               "CAP": control_anticipation_parameter(lsp, np.conj(lsp), na)},
              "phugoid": {"wn": pw, "zeta": pz, "zeta_wn": pzw, "t_double": pt2}}
     for mode in out:
-        lv = np.ones(m, dtype=int)
-        for *_, level in _rate(spec, cls, cat, mode, q[mode]):
+        lv = np.ones(m, dtype=int)  # a regular point has no third oscillatory mode
+        for *_, level in (_rate(spec, cls, cat, mode, q[mode]) if mode in q else ()):
             lv = np.maximum(lv, level)
         out[mode] = lv
     for k in np.flatnonzero(irregular):
         point = _at(fc, {n: float(g[k]) for n, g in zip(names, grids)})
         lv = flying_qualities(point, cat, cls, spec).levels
         for mode in out:
-            out[mode][k] = lv.get(mode, BEYOND_LEVEL_3)
+            out[mode][k] = _level_of(lv, mode)
     return out, int(np.count_nonzero(irregular))
 
 
@@ -1412,7 +1471,7 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
             return
         if abs(la - lb) > 1 and depth < _MAX_DEPTH and abs(pb - pa) > XTOL:
             sub = np.linspace(pa, pb, _SUBDIVIDE + 1)
-            levels = [la] + [rate(p).levels.get(mode, BEYOND_LEVEL_3) for p in sub[1:-1]] + [lb]
+            levels = [la] + [_level_of(rate(p).levels, mode) for p in sub[1:-1]] + [lb]
             for i in range(_SUBDIVIDE):
                 refine(mode, sub[i], sub[i + 1], levels[i], levels[i + 1], depth + 1)
             return
@@ -1422,7 +1481,7 @@ def level_boundaries(fc: FlightCondition, parameter: str, bounds, category: str 
             mid = 0.5 * (la + lb)
 
             def step(p):
-                return rate(p).levels.get(mode, BEYOND_LEVEL_3) - mid
+                return _level_of(rate(p).levels, mode) - mid
 
             root = refine_root(step, pa, pb, la - mid, lb - mid)
         found.append(LevelBoundary(float(root), mode, int(la), int(lb), quantity, parameter))

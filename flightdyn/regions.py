@@ -77,7 +77,7 @@ def level_region_vertices(mode: str, category: str, level: int, aircraft_class: 
                           fc=None, criteria: Specification | None = None,
                           radius: float = _RADIUS) -> list[np.ndarray]:
     """Polygons (in the s-plane: x = Re lambda [1/s], y = Im lambda [rad/s]) of the
-    region where a mode's roots meet the limits of ``level`` (1 or 2).
+    region where a mode's roots meet the limits of ``level`` (1, 2 or 3).
 
     Second-order modes (short period, phugoid, Dutch roll): the set of roots
     lambda = -zeta wn +/- i wn sqrt(1 - zeta^2) (Eq. 5.21) with zeta and wn within the
@@ -88,8 +88,7 @@ def level_region_vertices(mode: str, category: str, level: int, aircraft_class: 
     level's limits leave no complex root.
     """
     check_mode_category(mode, category)
-    if level not in (1, 2, 3):
-        raise InputError(f"level: expected 1, 2 or 3, got {level!r}")
+    level = _check_level(level)
     lim = _limits(check_criteria(criteria), mode, category, aircraft_class, fc)[level - 1]
     if mode in ("roll", "spiral"):
         hi = min(lim["re"][1], radius)
@@ -119,19 +118,41 @@ def level_region_vertices(mode: str, category: str, level: int, aircraft_class: 
     return [upper, lower]
 
 
+def _check_level(level) -> int:
+    """``level`` as an int, or InputError unless it is 1, 2 or 3."""
+    if isinstance(level, bool) or level not in (1, 2, 3):
+        raise InputError(f"level: expected 1, 2 or 3, got {level!r}")
+    return int(level)
+
+
 def cap_region_vertices(category: str, level: int, aircraft_class: str = "III",
                         criteria: Specification | None = None,
                         n_alpha_range=(1.0, 100.0)) -> np.ndarray:
     """Polygon (x = n/alpha [g/rad], y = omega_sp [rad/s]) of the CAP thumbprint region
-    of ``level``: CAP_min <= omega^2 / (n/alpha) <= CAP_max and omega >= the omega_sp floor."""
+    of ``level`` (1, 2 or 3): CAP_min <= omega^2 / (n/alpha) <= CAP_max and omega >= the
+    omega_sp floor, for n/alpha over ``n_alpha_range`` [g/rad] (two positive numbers).
+
+    Raises
+    ------
+    InputError
+        Naming ``category``, ``level`` or ``n_alpha_range``.
+    """
     check_mode_category("short period", category)
+    level = _check_level(level)
+    try:
+        na_lo, na_hi = (float(v) for v in n_alpha_range)
+    except (TypeError, ValueError):
+        na_lo = na_hi = math.nan
+    if not (0.0 < na_lo < na_hi < math.inf):
+        raise InputError("n_alpha_range: expected (low, high) n/alpha [g/rad] with "
+                         f"0 < low < high, got {n_alpha_range!r}")
     lim = {"CAP": (0.0, math.inf), "wn": (0.0, math.inf)}
     for c, li in check_criteria(criteria).applicable("short period", aircraft_class, category):
         if c.quantity in lim:
             lo, hi = li.levels[level - 1]
             lim[c.quantity] = (max(lo, 0.0), hi)
     (c_lo, c_hi), (w_lo, _) = lim["CAP"], lim["wn"]
-    x = np.geomspace(*n_alpha_range, 200)
+    x = np.geomspace(na_lo, na_hi, 200)
     lower = np.maximum(np.sqrt(c_lo * x), w_lo)
     upper = np.sqrt(c_hi * x) if math.isfinite(c_hi) else np.full_like(x, 1e3)
     keep = upper > lower

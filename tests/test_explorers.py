@@ -261,7 +261,7 @@ def test_smd_slider_moves_are_blitted(smd):
 
 @pytest.mark.parametrize("make, name, at_least", [
     (lambda: explorers.longitudinal(backend="image"), "static_margin", 2),
-    (lambda: explorers.yaw_damper(backend="image"), "gain", 2),
+    # (the yaw damper's gain moves no limits: tests/test_explorers_control.py)
     (lambda: explorers.control_inputs(backend="image"), "amplitude", 2),
     # condition 2: a locus legend changes with the response limits near C_n_beta = -0.03
     (lambda: explorers.lateral(backend="image"), "Cn_beta", 1),
@@ -824,6 +824,13 @@ def test_table_and_legend_agree_at_every_slider_position(b747, condition, parame
         for m in s.unstable:
             assert m.name in s.status and m.name in legend
         assert s.status == controls.stability_text(s.modes)
+        # the level line names the table's modes; a longitudinal root doubling within 55 s
+        # (numpy's eigenvalues) is beyond Level 3 under whatever name the table gives it
+        assert list(s.levels) == list(dict.fromkeys(names)), (v, s.levels, names)
+        for m in s.modes:
+            grow = max(np.real(m.roots))
+            if parameter == "static_margin" and grow > np.log(2) / 55.0:
+                assert s.levels[m.name] == 4, (v, m.name, s.levels)
 
 
 # -- the template explorer of docs/DEVELOPING.md ("Writing an explorer") ---------------

@@ -156,6 +156,44 @@ def test_explorers_wiring_same_artists_new_data(fc2):
     y.close()
 
 
+@pytest.mark.parametrize("gain", [-3.0, -1.2, -0.2, 0.0])
+def test_yaw_damper_limits_hold_both_responses(gain):
+    """The doublet responses with (solid) and without (grey) the damper share their axes:
+    at every gain, the ends of the slider included, the y-limits hold both curves (at K =
+    -3 the closed loop is a third of the open loop's size, and its limits once clipped the
+    grey curves), also after the slider moved there from another gain."""
+    for start in (gain, -0.7):
+        y = explorers.yaw_damper(backend="image", gain=start)
+        try:
+            y.controls["gain"].value = gain
+            s = y.state
+            for k, ax in enumerate(y.closed_plot.axes):
+                lo, hi = ax.get_ylim()
+                for x in (s.open_loop[:, k], s.closed_loop[:, k]):
+                    assert lo <= x.min() and x.max() <= hi, (start, gain, k)
+        finally:
+            y.close()
+
+
+def test_yaw_damper_gain_sweep_blits_every_move():
+    """The response limits hold the open loop, which the gain does not change, and the
+    locus view is the condition's: across the whole gain slider every move is a blit, no
+    axes are redrawn and no full draw is needed."""
+    y = explorers.yaw_damper(backend="image")
+    try:
+        bm, slider = y.blit_manager, y.controls["gain"]
+        values = [o[1] if isinstance(o, tuple) else o for o in slider.options]
+        blits, axes, full = bm.blits, bm.axes_draws, bm.full_draws
+        moves = 0
+        for v in values[::12] + values[-1:]:
+            moves += v != slider.value
+            slider.value = v
+            y.flush()
+        assert (bm.blits - blits, bm.axes_draws, bm.full_draws) == (moves, axes, full)
+    finally:
+        y.close()
+
+
 def test_amplitude_within_a_scale_step_keeps_the_limits(fc2):
     """The response is linear in the amplitude: the y-limits hold the response to the
     amplitude rounded up to 2.5, 5 or 10 of either sign, so moving the amplitude within

@@ -175,7 +175,7 @@ def test_one_axis_rates_that_axis_alone_with_the_same_criteria(ac):
     what_ifs += [c.with_static_margin(-0.05) for c in ac]
     for fc in what_ifs:
         full = fd.flying_qualities(fc)
-        for axis, names in (("longitudinal", {"short period", "phugoid"}),
+        for axis, names in (("longitudinal", {"short period", "phugoid", "third oscillatory"}),
                             ("lateral", {"dutch roll", "roll", "spiral"})):
             one = fd.flying_qualities(fc, axis=axis)
             assert set(one.levels) <= names and set(one.levels) == set(full.levels) & names
@@ -803,3 +803,96 @@ def test_criteria_file_schema_errors(tmp_path, body, match):
                  'quantity = "tau"\nunit = "s"\nsource = "s"\n' + body, encoding="utf-8")
     with pytest.raises(fd.DataError, match=match):
         load_criteria(f)
+
+
+def _doubling_times(A) -> np.ndarray:
+    """ln 2 / Re(lambda) [s] of the growing roots of A (numpy's eigenvalues)."""
+    lam = np.linalg.eigvals(np.asarray(A))
+    return math.log(2.0) / lam.real[lam.real > 0]
+
+
+@pytest.mark.parametrize("number", [2, 5, 7, 9, 10])
+def test_a_longitudinal_root_doubling_within_55_s_is_beyond_level_3(ac, number):
+    """Every longitudinal criterion's Level 3 limit rules out a root that doubles within
+    55 s (the phugoid's Level 3 floor, MIL-F-8785C 3.2.1.2; a growing short-period root
+    has zeta < 0): at each static margin from 0.3 down to -0.1 where numpy's eigenvalues
+    of the plant (Eq. 5.44) have one, the longitudinal level is 4, whatever the modes are
+    called (a third oscillatory pair doubling in 10.5 s at condition 9, SM = -0.04, was
+    once left unrated and the airplane rated Level 1)."""
+    base = ac.condition(number)
+    seen = 0
+    for sm in np.linspace(0.3, -0.1, 81):
+        fc = base.with_static_margin(float(sm))
+        t2 = _doubling_times(fd.longitudinal(fc).A)
+        fq = fd.flying_qualities(fc, axis="longitudinal")
+        if t2.size and t2.min() < 55.0:
+            seen += 1
+            assert fq.level == fd.BEYOND_LEVEL_3, (number, sm, t2, fq.levels)
+    assert seen  # the sweep reaches such margins at every condition
+
+
+def test_the_third_oscillatory_pair_is_rated_by_the_phugoid_criteria(ac):
+    """Condition 9 at SM = -0.04 (Fig. 5.7's regime): the pair of numpy's eigenvalues with
+    Im > 0 has zeta = -Re/|lambda| and t_double = ln 2 / Re; rated against the phugoid's
+    rows of the criteria file (zeta >= 0.04 / 0 for Levels 1 / 2, t_double >= 55 s for
+    Level 3). Condition 5 at SM = -0.04: a lightly damped stable pair, Level 2."""
+    spec = fd.load_criteria()
+    for number, sm, want in ((9, -0.04, 4), (5, -0.04, 2)):
+        fc = ac.condition(number).with_static_margin(sm)
+        lam = np.linalg.eigvals(fd.longitudinal(fc).A)
+        pair = lam[lam.imag > 1e-9][0]
+        zeta = -pair.real / abs(pair)
+        fq = fd.flying_qualities(fc)
+        assert [m.name for m in fq.modes if m.oscillatory].count("third oscillatory") == 1
+        got = fq.criterion("third oscillatory", "zeta")
+        assert got.value == pytest.approx(zeta, rel=1e-9)
+        rows = {c.quantity: lim for c, lim in spec.applicable("phugoid", "III", fc.category)}
+        assert got.bounds == tuple(tuple(b) for b in rows["zeta"].levels)
+        t2 = fq.criterion("third oscillatory", "t_double").value
+        assert t2 == (pytest.approx(math.log(2) / pair.real) if pair.real > 0 else math.inf)
+        assert fq.levels["third oscillatory"] == want and fq.level >= want
+        assert "third oscillatory" in fq.table()
+
+
+def test_level_map_and_boundaries_see_the_third_oscillatory_pair(ac):
+    """The design map and the level boundaries rate the third oscillatory pair too: the
+    map's longitudinal level equals flying_qualities' at each point, and along condition
+    9's static-margin sweep the worst level never improves once the airplane diverges."""
+    fc9 = ac.condition(9)
+    sms = [0.05, -0.02, -0.04, -0.045]
+    m = fd.flying_qualities_map(fc9, "static_margin", sms, "Cm_q", [-20.7, -25.0])
+    for i, cmq in enumerate([-20.7, -25.0]):
+        for j, sm in enumerate(sms):
+            fc = fc9.replace(Cm_q=cmq).with_static_margin(sm)
+            assert m.levels[i, j] == fd.flying_qualities(fc, axis="longitudinal").level
+    found = fd.level_boundaries(fc9, "static_margin", (0.1, -0.06), n=81)
+    third = [b for b in found if b.mode == "third oscillatory"]
+    assert third and third[0].to_level == fd.BEYOND_LEVEL_3
+
+
+def test_levels_named_keys_the_levels_by_another_naming_of_the_same_roots(ac):
+    """levels_named: under fd.modes' own names it is .levels (every condition); under a
+    sweep's tracked names (condition 9, SM = -0.04: the sweep's phugoid is the rating's
+    third oscillatory pair, doubling in ln 2 / Re = 10.5 s) each name gets the worst level
+    of its roots, and the roll-spiral pair that of its roll and spiral entries."""
+    for fc in ac:
+        fq = fd.flying_qualities(fc)
+        assert fq.levels_named(fq.modes) == fq.levels, fc.label
+    fc9 = ac.condition(9)
+    fc = fc9.with_static_margin(-0.04)
+    locus = fd.sweep(fc9, "static_margin", np.linspace(0.3, -0.05, 141))
+    plant = fd.longitudinal(fc)
+    tracked = fd.loci.tracked_modes(locus, fd.modes(plant), -0.04)
+    lam = np.linalg.eigvals(plant.A)
+    growing = lam[lam.real > 0][0]
+    name = next(m.name for m in tracked if np.isclose(m.roots, growing).any()
+                or np.isclose(m.roots, np.conj(growing)).any())
+    fq = fd.flying_qualities(fc, axis="longitudinal")
+    named = fq.levels_named(tracked)
+    assert name == "phugoid" and named[name] == fd.BEYOND_LEVEL_3
+    assert list(named) == list(dict.fromkeys(m.name for m in tracked))
+    # a coupled roll-spiral (condition 9 with C_n_r = -1.5, as below)
+    fq = fd.flying_qualities(ac.condition(9).replace(Cn_r=-1.5), axis="lateral")
+    assert "roll-spiral" in [m.name for m in fq.modes]
+    assert fq.levels_named([m for m in fq.modes if m.name == "roll-spiral"]) == {
+        "roll-spiral": fq.levels["roll"]}

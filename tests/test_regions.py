@@ -141,3 +141,18 @@ def test_level_regions_bad_input(ac):
         fd.level_regions("roll", "b747")
     with pytest.raises(fd.InputError, match="level"):
         fd.level_regions("roll", ac.condition(2), levels=(4,))
+
+
+@pytest.mark.parametrize("level", [0, 4, True, 1.5, "1", None])
+def test_region_vertices_name_a_bad_level(level):
+    # level 0 once gave the Level 3 region (index -1) and level 4 an IndexError
+    with pytest.raises(fd.InputError, match="level: expected 1, 2 or 3"):
+        cap_region_vertices("B", level)
+    with pytest.raises(fd.InputError, match="level: expected 1, 2 or 3"):
+        level_region_vertices("dutch roll", "B", level)
+
+
+@pytest.mark.parametrize("bad", [(10.0, 1.0), (0.0, 10.0), (1.0,), "wide", (1.0, np.inf)])
+def test_cap_region_names_a_bad_n_alpha_range(bad):
+    with pytest.raises(fd.InputError, match="n_alpha_range"):
+        cap_region_vertices("B", 1, n_alpha_range=bad)

@@ -434,13 +434,17 @@ def pick(ms, *names):
     return next((m for name in names for m in ms if m.name == name), None)
 
 
-def mode_levels(fc: FlightCondition, axis: str) -> dict:
+def mode_levels(fc: FlightCondition, axis: str, named=None) -> dict:
     """MIL-F-8785C levels ``{mode: level}`` of the modes of ``axis`` at ``fc``
     (:func:`flightdyn.flying_qualities` of that axis, category and class from the data
-    file); ``{}`` when the data file gives no category for the condition."""
+    file), keyed by the names of ``named`` (the explorer's tracked modes of the same
+    plant: :meth:`~flightdyn.FlyingQualities.levels_named`) when given, so that the level
+    line names the modes as the mode table does; ``{}`` when the data file gives no
+    category for the condition."""
     if not fc.category:
         return {}
-    return dict(flying_qualities(fc, axis=axis).levels)
+    fq = flying_qualities(fc, axis=axis)
+    return fq.levels_named(named) if named is not None else dict(fq.levels)
 
 
 def default_condition(ac: Aircraft, preferred) -> str:

@@ -220,7 +220,7 @@ class LateralExplorer(AircraftExplorer):
             return "; ".join(critical_text(c) for c in loci_now[name][1]) or "none"
 
         la, lb = loci_now["Cl_beta"][0], loci_now["Cn_beta"][0]
-        lv = mode_levels(fcv, "lateral")
+        lv = mode_levels(fcv, "lateral", ms)
         summary = "\n".join([
             f"{fc.label}: Cl_beta = {a:.4f}, Cn_beta = {b:.4f} "
             f"(nominal {fc['Cl_beta']:.4f}, {fc['Cn_beta']:.4f})",

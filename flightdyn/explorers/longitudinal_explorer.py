@@ -164,7 +164,7 @@ class LongitudinalExplorer(AircraftExplorer):
         status = stability_text(ms)
         table = format_mode_table(ms)
         crit_text = "; ".join(critical_text(c) for c in crit) or "none"
-        lv = mode_levels(fcv, "longitudinal")
+        lv = mode_levels(fcv, "longitudinal", ms)
         headline = f"{fc.label}, static margin = {sm:.4f}"
         summary = "\n".join([
             f"{fc.label}: static margin = {sm:.4f} (nominal {fc.static_margin:.4f})",

@@ -226,7 +226,7 @@ class RootLocusExplorer(AircraftExplorer):
         status = stability_text(ms)
         table = format_mode_table(ms)
         lines = [f"{k + 1}. {critical_text(c)}" for k, c in enumerate(crit)]
-        lv = mode_levels(fcv, axis)
+        lv = mode_levels(fcv, axis, ms)
         summary = "\n".join([
             f"{fc.label}: {p} = {v:.4f} (nominal {nominal_value(fc, p):.4f}), {axis} plant",
             f"locus: {p} from {start:.4g} to {stop:.4g}, current roots marked: "

@@ -33,6 +33,7 @@ GAIN_RANGE = (-3.0, 0.0)
 WASHOUTS = (0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 10.0)
 _DOUBLET = dict(amplitude=math.radians(2.0), width=2.0, t0=1.0)  # rudder doublet, 2 deg
 _T_DOUBLET = np.linspace(0.0, 60.0, 601)
+_AT = int(np.argmin(np.abs(_T_DOUBLET - 30.0)))  # the summary's |r| at t = 30 s
 
 
 @dataclass(frozen=True)
@@ -147,8 +148,8 @@ class YawDamperExplorer(AircraftExplorer):
             f"levels: {_levels_text(levels)}",
             f"locus: K from 0 to {GAIN_RANGE[0]:g}; critical gains: {crit_text}",
             f"2 deg rudder doublet: peak |beta| {peak(res.x[:, 0]):.5f} rad with the damper, "
-            f"{peak(open_loop[:, 0]):.5f} rad without; |r| at t = 30 s "
-            f"{abs(res.x[300, 3]):.6f} vs {abs(open_loop[300, 1]):.6f} rad/s",
+            f"{peak(open_loop[:, 0]):.5f} rad without; |r| at t = {_T_DOUBLET[_AT]:g} s "
+            f"{abs(res.x[_AT, 3]):.6f} vs {abs(open_loop[_AT, 1]):.6f} rad/s",
             table,
         ])
         status = (f"<b>K = {K:.2f} s, {html.escape(wtext)}</b> — "
@@ -182,9 +183,12 @@ class YawDamperExplorer(AircraftExplorer):
     def draw(self, s, previous):
         self.locus_plot.update(s.locus, critical=s.critical, current=s.roots, names=s.names,
                                value=s.params.gain)
+        # both plots share the axes: each one's limits hold both responses (else the one
+        # updated last would clip the other's curves)
+        both = np.vstack([s.open_loop, s.closed_loop])
         if previous is None or s.open_loop is not previous.open_loop:
-            self.open_plot.update((s.t, s.open_loop), status="")
-        self.closed_plot.update((s.t, s.closed_loop), status="")
+            self.open_plot.update((s.t, s.open_loop), status="", fit=both)
+        self.closed_plot.update((s.t, s.closed_loop), status="", fit=both)
 
 
 def yaw_damper(aircraft="b747", condition=None, gain=-0.7, washout=3.0, *,
