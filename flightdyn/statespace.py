@@ -327,7 +327,14 @@ def longitudinal_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def lateral_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (v, p, phi, r) (Eq. 5.82)."""
+    """I_n, A_n, B_n of I_n x' = A_n x + B_n eta, state (v, p, phi, r) (Eq. 5.82).
+
+    The phi row is the linearised Euler-angle rate phi' = p + r tan(Theta0). In level
+    flight (Theta0 = 0: every condition of the notes) it is Eq. (5.82)'s phi' = p; in a
+    steady climb or descent (``fc.replace(theta0=...)``) the yaw rate rolls the Euler
+    angle too, as the g0 cos(Theta0) term of the v row already has Theta0 (Etkin and
+    Reid's lateral equations; without it a climb and a descent had the same roots).
+    """
     d = as_derivatives(fc)
     In = np.array([  # Eq. (5.82)
         [1.0, 0.0, 0.0, 0.0],
@@ -338,7 +345,7 @@ def lateral_implicit(fc) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     An = np.array([  # Eq. (5.82)
         [d.Y_v, d.Y_p, d.g0 * np.cos(d.theta0), d.Y_r - d.u0],
         [d.L_v, d.L_p, 0.0, d.L_r],
-        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, np.tan(d.theta0)],  # phi' = p + r tan(Theta0); Eq. (5.82): p
         [d.N_v, d.N_p, 0.0, d.N_r],
     ])
     Bn = np.array([  # Eq. (5.82)

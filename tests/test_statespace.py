@@ -170,6 +170,11 @@ def test_climb_angle_enters_the_plant_eq_5_41_5_82(fc2):
     # level flight: the sin terms vanish
     assert fd.longitudinal(fc2).A[1, 3] == 0.0
     assert fd.lateral(fc).A[0, 2] == pytest.approx(g * math.cos(th), rel=1e-12)  # Eq. (5.85)
+    # phi' = p + r tan(Theta0) (the Euler-angle rate), in both forms; level flight: p
+    for exact in (True, False):
+        np.testing.assert_allclose(fd.lateral(fc, exact).A[2], [0, 1, 0, math.tan(th)],
+                                   atol=1e-15)
+        np.testing.assert_array_equal(fd.lateral(fc2, exact).A[2], [0, 1, 0, 0])
     # the approximate form (5.47) carries the same Theta0 terms (M row: -M_wdot g sin)
     Aa = fd.longitudinal(fc, exact=False).A
     assert Aa[1, 3] == pytest.approx(-g * math.sin(th))
@@ -267,3 +272,23 @@ def test_with_entry_sets_one_entry_of_A_or_B(fc2):
 def test_with_entry_bad_arguments_name_the_argument(fc2, args, arg):
     with pytest.raises(fd.InputError, match=f"^{arg}"):
         fd.lateral(fc2).scaled().with_entry(*args)
+
+
+def test_lateral_climb_and_descent_differ_by_the_euler_rate(fc2):
+    """phi' = p + r tan(Theta0): the plant at +Theta0 and -Theta0 differ (their roots
+    did not), and each equals I_n^-1 A_n built here by hand from the derivatives (Eq.
+    5.82 with that phi row; Eq. 5.84's inverse)."""
+    roots = {}
+    for th in (0.1, -0.1):
+        fc = fc2.replace(theta0=th)
+        d = fd.dimensional_derivatives(fc)
+        An = np.array([[d.Y_v, d.Y_p, 32.174 * math.cos(th), d.Y_r - d.u0],
+                       [d.L_v, d.L_p, 0.0, d.L_r],
+                       [0.0, 1.0, 0.0, math.tan(th)],
+                       [d.N_v, d.N_p, 0.0, d.N_r]])
+        ix, iz = d.i_x, d.i_z
+        Inv = np.array([[1, 0, 0, 0], [0, 1, 0, ix], [0, 0, 1, 0], [0, iz, 0, 1]]) / np.array(
+            [[1], [1 - ix * iz], [1], [1 - ix * iz]])  # Eq. (5.84)
+        np.testing.assert_allclose(fd.lateral(fc).A, Inv @ An, rtol=1e-12, atol=1e-14)
+        roots[th] = np.sort_complex(np.linalg.eigvals(fd.lateral(fc).A))
+    assert not np.allclose(roots[0.1], roots[-0.1], rtol=1e-3)
