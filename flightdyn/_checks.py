@@ -24,9 +24,17 @@ def check_axis(axis) -> str:
     return axis
 
 
+def check_exact(exact) -> bool:
+    """``exact`` (a plant's exact or approximate form) as a bool, or InputError."""
+    if not isinstance(exact, (bool, np.bool_)):
+        raise InputError(f"exact: expected True or False, got {short_repr(exact)}")
+    return bool(exact)
+
+
 def number(value, name: str) -> float:
-    """``value`` as a finite float, or InputError naming ``name`` (booleans rejected)."""
-    if isinstance(value, bool):
+    """``value`` as a finite float, or InputError naming ``name`` (booleans and text
+    rejected: ``'0.1'`` is not read as a number here, as the data files do not)."""
+    if isinstance(value, (bool, str, bytes)):
         raise InputError(f"{name}: expected a number, got {value!r}")
     try:
         x = float(value)

@@ -232,7 +232,7 @@ class FlightCondition:
     @property
     def Q(self) -> float:
         """Dynamic pressure Q = rho u0^2 / 2 [lbf/ft^2]."""
-        return 0.5 * self.rho * self.u0**2
+        return 0.5 * self.rho * self.u0 * self.u0  # a product: an overflow is inf, not a raise
 
     @property
     def mass(self) -> float:
@@ -247,7 +247,7 @@ class FlightCondition:
     @property
     def static_margin(self) -> float:
         """Static margin -C_m_alpha / C_L_alpha [fraction of cbar]."""
-        return -self.coefficients["Cm_alpha"] / self.coefficients["CL_alpha"]
+        return -self.coefficients["Cm_alpha"] / self.coefficients["CL_alpha"]  # > 0 (checked)
 
     def __getitem__(self, name: str) -> float:
         """Coefficient by name, e.g. ``fc["Cl_beta"]``."""
@@ -397,6 +397,10 @@ def _check_physical(fc: FlightCondition) -> None:
             f"{where}: field 'altitude' = {fc.altitude!r} ft is outside the standard "
             f"atmosphere model (0 to {MAX_ALTITUDE:,.0f} ft)"
         )
+    if not fc.coefficients.get("CL_alpha", 1.0) > 0.0:
+        raise DataError(f"{where}: coefficient 'CL_alpha' must be positive (the lift-curve "
+                        f"slope; the static margin is -Cm_alpha/CL_alpha), got "
+                        f"{fc.coefficients['CL_alpha']!r}")
     if fc.Ixz**2 >= fc.Ix * fc.Iz:
         raise DataError(f"{where}: field 'Ixz': Ixz^2 >= Ix Iz is not a physical inertia tensor")
 

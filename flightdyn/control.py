@@ -370,7 +370,7 @@ def _input_response(plant, input, t, signal, x0) -> Response:
     return forced_response(sys, t, {input: signal()}, x0=x0)
 
 
-def step_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
+def step_response(plant: StateSpace, input: str, t, *, amplitude: float = 1.0,
                   t0: float = 0.0, x0=None) -> Response:
     """Response to a step of one input: ``amplitude`` from t0 on (``fd.step_input``).
 
@@ -382,7 +382,9 @@ def step_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
     t : array_like (N,)
         Strictly increasing times [s].
     amplitude : float
-        Deflection [rad] (or the input's unit, ``plant.input_units``).
+        Deflection [rad] (or the input's unit, ``plant.input_units``). This and the
+        following are keyword-only: ``fd.pulse_input(t, width, amplitude)`` takes the
+        width first, so a positional call here could swap them silently.
     t0 : float
         Start of the step [s].
     x0 : array_like (n,), optional
@@ -396,7 +398,7 @@ def step_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
     return _input_response(plant, input, t, lambda: step_input(t, amplitude, t0), x0)
 
 
-def pulse_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
+def pulse_response(plant: StateSpace, input: str, t, *, amplitude: float = 1.0,
                    width: float = 1.0, t0: float = 0.0, x0=None) -> Response:
     """Response to a rectangular pulse of one input: ``amplitude`` on [t0, t0 + width).
 
@@ -405,7 +407,7 @@ def pulse_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
     return _input_response(plant, input, t, lambda: pulse_input(t, width, amplitude, t0), x0)
 
 
-def doublet_response(plant: StateSpace, input: str, t, amplitude: float = 1.0,
+def doublet_response(plant: StateSpace, input: str, t, *, amplitude: float = 1.0,
                      width: float = 1.0, t0: float = 0.0, x0=None) -> Response:
     """Response to a doublet: +amplitude on [t0, t0 + width), -amplitude for the next width.
 

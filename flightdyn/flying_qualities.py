@@ -871,6 +871,8 @@ def rate_mode(mode: str, category: str, aircraft_class: str = "III",
     for k, v in quantities.items():
         if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
             raise InputError(f"{k}: expected a number, got {type(v).__name__}")
+        if math.isnan(v):  # +-inf is a value (a stable mode's t_double); nan rates nothing
+            raise InputError(f"{k}: expected a number or +-inf, got nan")
         q[k] = float(v)
     applicable = spec.applicable(mode, aircraft_class, category)
     full = {"wn": math.nan, "phi_beta": math.nan,

@@ -94,7 +94,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import array, check_axis, items_of, number, readonly
+from ._checks import array, check_axis, check_exact, items_of, number, readonly
 from ._checks import short_repr as _short
 from .aircraft import COEFFICIENTS, LATERAL_COEFFICIENTS, FlightCondition
 from .errors import InputError
@@ -300,12 +300,6 @@ def _check_name(parameter) -> None:
         return
     _check_parameter(parameter, "lateral" if isinstance(parameter, str)
                      and parameter in LATERAL_COEFFICIENTS else "longitudinal")
-
-
-def _check_exact(exact) -> bool:
-    if not isinstance(exact, (bool, np.bool_)):
-        raise InputError(f"exact: expected True or False, got {_short(exact)}")
-    return bool(exact)
 
 
 def _check_fc(fc) -> None:
@@ -929,7 +923,7 @@ def _sweep_family(fc, parameter, values, axis, exact, anchor):
     _check_fc(fc)
     check_axis(axis)
     _check_parameter(parameter, axis)
-    exact = _check_exact(exact)
+    exact = check_exact(exact)
     v = sweep_values(values)
     a = _anchor_of(fc, parameter, anchor)
     family = _Family(fc, parameter, axis, exact, min(float(v.min()), a), max(float(v.max()), a),
@@ -1026,7 +1020,7 @@ def critical_values(fc: FlightCondition, parameter: str, bounds, axis: str = "lo
     _check_fc(fc)
     check_axis(axis)
     _check_parameter(parameter, axis)
-    exact = _check_exact(exact)
+    exact = check_exact(exact)
     values = sweep_samples(bounds, n)
     a = _anchor_of(fc, parameter, anchor)
     start, stop = float(values[0]), float(values[-1])

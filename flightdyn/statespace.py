@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._checks import number, positive, readonly
+from ._checks import check_exact, number, positive, readonly
 from .derivatives import as_derivatives
 from .errors import InputError
 
@@ -385,8 +385,9 @@ def longitudinal(fc, exact: bool = True) -> StateSpace:
     Raises
     ------
     InputError
-        If I_n is singular (Z_wdot = 1).
+        If I_n is singular (Z_wdot = 1), or naming ``exact`` (not True or False).
     """
+    exact = check_exact(exact)
     d = as_derivatives(fc)
     if exact:
         In, An, Bn = longitudinal_implicit(d)
@@ -426,8 +427,9 @@ def lateral(fc, exact: bool = True) -> StateSpace:
     Raises
     ------
     InputError
-        If I_n is singular (i_x i_z = 1).
+        If I_n is singular (i_x i_z = 1), or naming ``exact`` (not True or False).
     """
+    exact = check_exact(exact)
     d = as_derivatives(fc)
     In, An, Bn = lateral_implicit(d)
     if exact:

@@ -243,6 +243,7 @@ def test_climb_angle_sets_trim_cl_w_cos_gamma(fc2):
 
 @pytest.mark.parametrize("changes, named, why", [
     ({"mach": 1e308}, "mach", "u0 = inf"),  # finite, positive, but u0 = M a overflows
+    ({"mach": 1e200}, "mach", "Q = inf"),  # u0 finite, Q = rho u0^2 / 2 overflows (once raised)
     ({"Cl_p": 1e308}, "Cl_p", "L_p = inf"),  # the derivative overflows
     ({"S": 1e-320}, "S", "mu = inf"),  # a subnormal wing area: mu and trim C_L overflow
     # finite derivatives whose product M_wdot Z_w in the plant (5.52) overflows
@@ -259,6 +260,10 @@ def test_replace_refuses_a_non_finite_plant(fc2, changes, named, why):
 @pytest.mark.parametrize("changes, named", [
     ({"mach": 0.0}, "mach"), ({"mach": -0.3}, "mach"), ({"mach": math.inf}, "mach"),
     ({"W": math.nan}, "W"), ({"Ix": -1.0}, "Ix"), ({"Cm_q": math.inf}, "Cm_q"),
+    # no lift-curve slope: the static margin -Cm_alpha/CL_alpha once divided by zero
+    ({"CL_alpha": 0.0}, "CL_alpha"), ({"CL_alpha": -4.0}, "CL_alpha"),
+    # text is not a number (the data files do not take it either)
+    ({"Cm_q": "-40"}, "Cm_q"), ({"mach": "0.5"}, "mach"),
 ])
 def test_replace_refuses_a_non_physical_state(fc2, changes, named):
     with pytest.raises(fd.InputError, match=named):

@@ -567,3 +567,17 @@ def test_closed_loop_modes_list_a_formed_pair_where_its_first_parent_was(b747, c
     lam = np.linalg.eigvals(fd.feedback(lat, gain=-1.2, washout=3.0).A)
     for m in ms:
         assert np.min(np.abs(lam - m.eigenvalue)) < 1e-9 and m.eigenvalue.imag >= 0
+
+
+def test_input_responses_take_amplitude_and_width_by_keyword_only(b747):
+    # fd.pulse_input(t, width, amplitude) has the width first: a positional
+    # pulse_response(plant, input, t, 2.0, 0.1) would have swapped them silently
+    lat = fd.lateral(b747.condition(2))
+    t = np.linspace(0.0, 5.0, 51)
+    for f in (fd.pulse_response, fd.doublet_response):
+        with pytest.raises(TypeError):
+            f(lat, "delta_a", t, 0.02, 2.0)
+        kw = f(lat, "delta_a", t, width=2.0, amplitude=0.02)
+        np.testing.assert_array_equal(kw.x, f(lat, "delta_a", t, amplitude=0.02, width=2.0).x)
+    with pytest.raises(TypeError):
+        fd.step_response(lat, "delta_a", t, 0.02)

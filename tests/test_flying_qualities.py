@@ -114,6 +114,11 @@ def test_rate_mode_bad_input():
         fd.rate_mode("tuck", "B", tau=1.0)
     with pytest.raises(fd.InputError, match="quantities"):
         fd.rate_mode("roll", "B", zeta=1.0)
+    # nan rates nothing (it once got Level 3 as a CAP and beyond Level 3 as a tau)
+    for mode, q in (("short period", "CAP"), ("roll", "tau"), ("phugoid", "t_double")):
+        with pytest.raises(fd.InputError, match=f"^{q}: expected a number or"):
+            fd.rate_mode(mode, "B", **{q: math.nan})
+    assert fd.rate_mode("phugoid", "B", t_double=math.inf)["t_double"] == 1
 
 
 # -- the 747 ---------------------------------------------------------------------------

@@ -198,6 +198,10 @@ def test_climb_angle_enters_the_plant_eq_5_41_5_82(fc2):
     (lambda: fd.state_conversion(3, "q"), "states"),
     (lambda: fd.longitudinal("fc"), "fc"),
     (lambda: fd.lateral_implicit(None), "fc"),
+    # exact: a bool (the string 'False' once built the exact plant, None the approximate)
+    (lambda: fd.lateral(fd.load_aircraft("b747").condition(2), exact="False"), "exact"),
+    (lambda: fd.longitudinal(fd.load_aircraft("b747").condition(2), exact=None), "exact"),
+    (lambda: fd.longitudinal(fd.load_aircraft("b747").condition(2), exact=0.0), "exact"),
 ])
 def test_bad_arguments_name_the_argument(call, arg):
     # issue 10 item 5: InputError naming the argument, never a TypeError/ValueError
