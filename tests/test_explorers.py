@@ -566,6 +566,21 @@ np.testing.assert_array_equal(ex.response_plot.lines["x"].get_ydata(), x)
 n = len(plt.get_fignums())
 ex.close()
 assert len(plt.get_fignums()) == n - 1, "close() releases the pyplot figure"
+# a bad argument of any explorer raises before a figure is made: none is left open
+e = fd.explorers
+bad = [lambda: e.spring_mass_damper(zeta=-1.0), lambda: e.longitudinal(static_margin=9.0),
+       lambda: e.lateral(aircraft="nope"), lambda: e.root_locus(parameter="Cx"),
+       lambda: e.design_map(condition=99), lambda: e.control_inputs(amplitude=1e9),
+       lambda: e.yaw_damper(washout=5.5), lambda: e.mode_animation(axis="vertical")]
+for make in bad:
+    n = len(plt.get_fignums())
+    try:
+        make().close()
+    except fd.InputError:
+        pass
+    else:
+        raise AssertionError("accepted a bad argument")
+    assert len(plt.get_fignums()) == n, "a figure left open by a refused explorer"
 print("ok")
 """
 

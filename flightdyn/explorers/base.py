@@ -163,7 +163,9 @@ class Explorer(abc.ABC):
 
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
-        self.figure, self.view, self.backend = _make_view(figsize, backend)
+        # the figure is made by start(), after the subclass has checked its arguments: a
+        # bad argument leaves no figure open (in pyplot's registry, with ipympl)
+        self._figsize, self.backend, self.figure, self.view = figsize, backend, None, None
         self.controls, self.plots = {}, []
         # _pending: a control changed since the last update; _quiet: resets under way
         self._state, self._pending, self._scheduled, self._quiet = None, False, False, False
@@ -199,7 +201,12 @@ class Explorer(abc.ABC):
         """Build the plots and the box, observe the controls, draw once."""
         import ipywidgets as W
         state = self.compute(self.params())
-        self.plots = list(self.build(self.figure, state))
+        self.figure, self.view, self.backend = _make_view(self._figsize, self.backend)
+        try:
+            self.plots = list(self.build(self.figure, state))
+        except BaseException:
+            plotting.close_figure(self.figure, self.backend)
+            raise
         animated = [a for p in self.plots for a in p.animated]
         draw = "draw_idle" if self.backend == "ipympl" else "draw"
         self.blit_manager = plotting.BlitManager(self.figure.canvas, animated, full_draw=draw)
@@ -322,10 +329,14 @@ class Explorer(abc.ABC):
 
     def close(self) -> None:
         """Close the widgets and release the figure."""
-        self.blit_manager.disconnect()
-        for w in [*self.controls.values(), *self.widget.children, self.view, self.widget]:
-            w.close()
-        plotting.close_figure(self.figure, self.backend)
+        if self.blit_manager is not None:
+            self.blit_manager.disconnect()
+        children = self.widget.children if self.widget is not None else ()
+        for w in [*self.controls.values(), *children, self.view, self.widget]:
+            if w is not None:
+                w.close()
+        if self.figure is not None:
+            plotting.close_figure(self.figure, self.backend)
 
     def __repr__(self) -> str:
         head = self._state.headline if self._state is not None else self.title
