@@ -163,8 +163,7 @@ class Explorer(abc.ABC):
 
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
-        # the figure is made by start(), after the subclass has checked its arguments: a
-        # bad argument leaves no figure open (in pyplot's registry, with ipympl)
+        # the figure is made by start(), after the checks: a refused explorer leaves none
         self._figsize, self.backend, self.figure, self.view = figsize, backend, None, None
         self.controls, self.plots = {}, []
         # _pending: a control changed since the last update; _quiet: resets under way
@@ -202,11 +201,7 @@ class Explorer(abc.ABC):
         import ipywidgets as W
         state = self.compute(self.params())
         self.figure, self.view, self.backend = _make_view(self._figsize, self.backend)
-        try:
-            self.plots = list(self.build(self.figure, state))
-        except BaseException:
-            plotting.close_figure(self.figure, self.backend)
-            raise
+        self.plots = list(self.build(self.figure, state))
         animated = [a for p in self.plots for a in p.animated]
         draw = "draw_idle" if self.backend == "ipympl" else "draw"
         self.blit_manager = plotting.BlitManager(self.figure.canvas, animated, full_draw=draw)
@@ -329,14 +324,10 @@ class Explorer(abc.ABC):
 
     def close(self) -> None:
         """Close the widgets and release the figure."""
-        if self.blit_manager is not None:
-            self.blit_manager.disconnect()
-        children = self.widget.children if self.widget is not None else ()
-        for w in [*self.controls.values(), *children, self.view, self.widget]:
-            if w is not None:
-                w.close()
-        if self.figure is not None:
-            plotting.close_figure(self.figure, self.backend)
+        self.blit_manager.disconnect()
+        for w in [*self.controls.values(), *self.widget.children, self.view, self.widget]:
+            w.close()
+        plotting.close_figure(self.figure, self.backend)
 
     def __repr__(self) -> str:
         head = self._state.headline if self._state is not None else self.title
