@@ -163,13 +163,12 @@ class Explorer(abc.ABC):
 
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
-        # the figure is made by start(), after the checks: a refused explorer leaves none
-        self._figsize, self.backend, self.figure, self.view = figsize, backend, None, None
+        self._figsize, self.backend = figsize, backend  # the figure: start(), after the checks
         self.controls, self.plots = {}, []
         # _pending: a control changed since the last update; _quiet: resets under way
         self._state, self._pending, self._scheduled, self._quiet = None, False, False, False
         self.timings, self.updates = {"compute": 0.0, "apply": 0.0, "draw": 0.0}, 0
-        self.last_error, self.blit_manager, self.widget = None, None, None
+        self.last_error = self.blit_manager = self.widget = self.figure = self.view = None
         self._lock = threading.RLock()
         self.status = W.HTML(value="")
         self.status.add_class("flightdyn-status")
