@@ -164,12 +164,11 @@ class Explorer(abc.ABC):
     def __init__(self, figsize, *, backend: str = "auto"):
         import ipywidgets as W
         self._figsize, self.backend = figsize, backend  # the figure: start(), after the checks
-        self.controls, self.plots = {}, []
+        self.controls, self.plots, self._lock = {}, [], threading.RLock()
         # _pending: a control changed since the last update; _quiet: resets under way
         self._state, self._pending, self._scheduled, self._quiet = None, False, False, False
         self.timings, self.updates = {"compute": 0.0, "apply": 0.0, "draw": 0.0}, 0
         self.last_error = self.blit_manager = self.widget = self.figure = self.view = None
-        self._lock = threading.RLock()
         self.status = W.HTML(value="")
         self.status.add_class("flightdyn-status")
         self.mode_table = W.HTML(value="")
