@@ -223,8 +223,8 @@ __all__ = [
     "gain_critical_values", "gain_for_damping", "closed_loop_modes", "closed_loop_levels",
     "gain_for_level", "short_period_plant",
     "WASHOUT",
-    # plotting and explorers (imported on first use: they need matplotlib/ipywidgets)
-    "plotting", "explorers",
+    # (fd.plotting and fd.explorers are imported on first use, by __getattr__: they need
+    # matplotlib and ipywidgets, so they are not in __all__ and `import *` loads neither)
     # text output
     "format_matrix", "format_polynomial", "format_roots", "format_mode_table",
     "mode_table_html", "modes_json", "ModeTable",

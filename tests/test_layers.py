@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import flightdyn as fd
 
 PACKAGE = Path(__file__).resolve().parents[1] / "flightdyn"
@@ -55,7 +57,8 @@ def test_old_modules_are_gone():
                  "plotting", "plot_base", "plot_time", "plot_splane", "plot_levels",
                  "plot_frequency", "plot_flightpath"):
         assert not (PACKAGE / f"{name}.py").exists(), name
-    assert {"plotting", "explorers"} <= set(fd.__all__)
+    assert fd.plotting.__name__ == "flightdyn.plotting" and fd.explorers.__name__ == \
+        "flightdyn.explorers"
     assert not {"widgets", "control_explorer", "fq_explorer"} & set(fd.__all__)
 
 
@@ -66,8 +69,10 @@ def test_plotting_and_explorers_all_name_what_they_export():
     assert callable(fd.explorers.design_map) and callable(fd.explorers.mode_animation)
 
 
-def test_import_flightdyn_loads_neither_matplotlib_nor_ipywidgets():
-    code = ("import sys, flightdyn\n"
+@pytest.mark.parametrize("how", ["import flightdyn", "from flightdyn import *"])
+def test_import_flightdyn_loads_neither_matplotlib_nor_ipywidgets(how):
+    # `import *` too: fd.plotting and fd.explorers are not in __all__ (imported on use)
+    code = (f"import sys\n{how}\n"
             "print(sorted(m for m in ('matplotlib', 'ipywidgets', 'scipy') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          timeout=60)

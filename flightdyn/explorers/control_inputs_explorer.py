@@ -38,7 +38,7 @@ SHAPES = ("step", "pulse", "doublet")
 _T0 = 1.0  # the input starts at t = 1 s
 #: (short, long) windows [s] and samples of the two time scales per axis
 _WINDOWS = {"longitudinal": ((20.0, 401), (300.0, 601)), "lateral": ((20.0, 401), (200.0, 401))}
-_AMPLITUDE = (-10.0, 10.0)  # [deg]
+_AMPLITUDE = (-10.0, 10.0)  # [deg; the throttle's in %]
 #: |amplitude| steps [deg or %] whose response the y-limits hold (see ``draw``)
 SCALE_STEPS = (2.5, 5.0, 10.0)
 _DURATION = (0.5, 10.0)  # [s]
@@ -143,14 +143,14 @@ class InputExplorer(AircraftExplorer):
             raise InputError(f"input: expected one of {', '.join(INPUTS)}, got {input!r}")
         if shape not in SHAPES:
             raise InputError(f"shape: expected one of {', '.join(SHAPES)}, got {shape!r}")
-        amplitude = in_range(amplitude, *_AMPLITUDE, "amplitude", "deg")
+        amplitude = in_range(amplitude, *_AMPLITUDE, "amplitude", "deg; throttle %")
         duration = in_range(duration, *_DURATION, "duration", "s")
         self.add_control("input", W.ToggleButtons(
             options=[(_INPUT_TEXT[k], k) for k in INPUTS], value=input, description="input"))
         self.add_control("shape", W.ToggleButtons(options=list(SHAPES), value=shape,
                                                   description="shape"))
         self.add_control("amplitude", exact_slider(
-            "amplitude [deg]", sorted({k / 2 for k in range(-20, 21)} | {amplitude}),
+            "amplitude [deg, %]", sorted({k / 2 for k in range(-20, 21)} | {amplitude}),
             amplitude, ".1f", width="360px"))
         self.add_control("duration", exact_slider(
             "duration [s]", sorted({k / 2 for k in range(1, 21)} | {duration}), duration,

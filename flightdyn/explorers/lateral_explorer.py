@@ -154,9 +154,10 @@ def _union_view(view_loci):
 class LateralExplorer(AircraftExplorer):
     """Dihedral effect and weathercock stability: response, Dutch-roll phasor, loci.
 
-    Controls: ``Cl_beta`` (-0.561 to -0.041, Fig. 5.11), ``Cn_beta`` (-0.07 to 0.69,
-    Fig. 5.12), in steps of 0.001, both extended to include the condition's own value,
-    and ``condition``. The figure shows the response of the scaled plant (Eq. 5.100) to
+    Controls: ``Cl_beta`` (for the 747 -0.561 to -0.041, Fig. 5.11), ``Cn_beta`` (-0.07
+    to 0.69, Fig. 5.12), in steps of 0.001, both extended to include the condition's own
+    value (another aircraft: the ranges carried over by :mod:`flightdyn.ranges`), and
+    ``condition``. The figure shows the response of the scaled plant (Eq. 5.100) to
     a unit roll rate on two time scales (Fig. 5.9), the Dutch-roll phasor (Fig. 5.10)
     and the loci in C_l_beta (at the current C_n_beta) and in C_n_beta (at the current
     C_l_beta) with the current roots marked; a locus is recomputed (memoised) when the

@@ -113,8 +113,9 @@ def _longitudinal_condition(fc):
 class LongitudinalExplorer(AircraftExplorer):
     """Static margin and flight condition: response, phasors, locus, mode table.
 
-    Controls: ``static_margin`` (0.001 steps from -0.05 to 0.22 as in Fig. 5.7, or to the
-    nominal value if larger, plus the nominal value and the condition's critical static
+    Controls: ``static_margin`` (0.001 steps; for the 747 from -0.05 to 0.22 as in Fig.
+    5.7, or to the nominal value if larger, another aircraft's range carried over by
+    :mod:`flightdyn.ranges`; plus the nominal value and the condition's critical static
     margins to 4 decimals; C_m_alpha = -C_L_alpha SM) and
     ``condition``. The figure shows the response of the scaled plant (Eq. 5.59) to a
     unit alpha perturbation on two time scales (Fig. 5.6), the phasors of the short

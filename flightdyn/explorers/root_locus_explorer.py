@@ -42,10 +42,10 @@ from .controls import (
 
 __all__ = ["RootLocusParams", "RootLocusState", "RootLocusExplorer", "root_locus"]
 
-#: Fixed subplot margins (fractions of the figure): a layout engine cost more than the
-#: whole draw, on every full redraw.
 #: Points of a locus.
 N_LOCUS = 201
+#: Fixed subplot margins (fractions of the figure): a layout engine cost more than the
+#: whole draw, on every full redraw.
 _MARGINS = dict(left=0.08, right=0.99, bottom=0.12, top=0.925, wspace=0.2)
 
 

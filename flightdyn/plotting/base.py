@@ -4,9 +4,10 @@ Colours are fixed per mode name (:data:`MODE_COLORS`) and per state
 (:data:`STATE_COLORS`), so a mode has the same colour in every figure. :class:`Drawn` is
 the plot protocol (``update(result)`` in place, ``artists``, ``animated``);
 :class:`BlitManager` redraws only the changing artists over a cached background
-(matplotlib's public blitting API). The figure kinds live in
-:mod:`flightdyn.plotting.time` and :mod:`flightdyn.plotting.splane`; :mod:`flightdyn.plotting`
-re-exports them all. Importing this module changes no global state.
+(matplotlib's public blitting API). The figure kinds live in :mod:`~flightdyn.plotting.time`,
+:mod:`~flightdyn.plotting.splane`, :mod:`~flightdyn.plotting.levels`,
+:mod:`~flightdyn.plotting.frequency` and :mod:`~flightdyn.plotting.flightpath`;
+:mod:`flightdyn.plotting` re-exports them all. Importing this module changes no global state.
 """
 
 from __future__ import annotations

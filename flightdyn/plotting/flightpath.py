@@ -333,7 +333,8 @@ def plot_vertical_path(fp, *, ax=None, exaggeration=None, symbols: int = 9,
     exaggeration : float, optional
         Height scale factor E (the axes' aspect: 1 ft of height drawn E times as long as
         1 ft of distance); stated on the height axis. Default: a round value that makes
-        the height range about a third of the distance (:func:`nice_exaggeration`).
+        the height range at most a fifth of the distance (:func:`nice_exaggeration`,
+        ``fill`` = 0.2).
     symbols : int
         Number of side-view symbols, at equally spaced samples (0 for none). Each
         points along (1, tan theta) in data coordinates: at the pitch attitude,

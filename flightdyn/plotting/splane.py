@@ -480,7 +480,8 @@ class LocusPlot(Drawn):
         Zoom on the roots near the origin (phugoid, spiral); an inset of ``ax`` or a
         separate axes.
     branches : LineCollection
-        One segment per step per branch, coloured by the mode name at its start.
+        The branches as polylines, one per run of a mode name along a branch, coloured
+        (and styled) by that name (:func:`_segments`).
     start, end : PathCollection
         Roots at the first and last parameter value.
     arrows : list of FancyArrowPatch
