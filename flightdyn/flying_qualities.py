@@ -145,11 +145,21 @@ _MAX_DEPTH = 8
 _SUBDIVIDE = 8
 
 
-def level_name(level: int) -> str:
-    """'Level 1', 'Level 2', 'Level 3' or 'beyond Level 3'."""
+_LEVEL_STYLES = {"long": ("Level {}", "beyond Level 3"), "short": ("L{}", "beyond L3"),
+                 "cell": ("{}", "beyond 3")}
+
+
+def level_name(level: int, style: str = "long") -> str:
+    """The one text of a level, in three lengths: ``'long'`` 'Level 1' ... 'beyond Level
+    3' (prose, legends), ``'short'`` 'L1' ... 'beyond L3' (the explorers' level lines),
+    ``'cell'`` '1' ... 'beyond 3' (a table's level column)."""
     if isinstance(level, bool) or not isinstance(level, (int, np.integer)):
         raise InputError(f"level: expected an integer 1-4, got {level!r}")
-    return "beyond Level 3" if level >= BEYOND_LEVEL_3 else f"Level {int(level)}"
+    if style not in _LEVEL_STYLES:
+        raise InputError(f"style: expected one of {', '.join(map(repr, _LEVEL_STYLES))}, "
+                         f"got {style!r}")
+    number, beyond = _LEVEL_STYLES[style]
+    return beyond if level >= BEYOND_LEVEL_3 else number.format(int(level))
 
 
 # -- the criteria file ----------------------------------------------------------------
@@ -1105,7 +1115,7 @@ def _table_rows(fq: FlyingQualities):
     for c in fq.criteria:
         d = _decimals(c.quantity)
         mark = "<" if (limiting[c.mode] is c and levels[c.mode] > 1) else ""
-        lv = "beyond 3" if c.level >= BEYOND_LEVEL_3 else str(c.level)
+        lv = level_name(c.level, "cell")
         cells = [_interval(lo, hi, d, c.strict) for lo, hi in c.bounds] if c.bounds \
             else ["-"] * 3
         if not c.confirmed:

@@ -13,6 +13,7 @@ import numpy as np
 
 from ._checks import array, items_of
 from .errors import InputError
+from .flying_qualities import level_name
 
 __all__ = [
     "format_matrix",
@@ -136,8 +137,8 @@ def _level_cells(modes, levels) -> list[str]:
     # MIL-F-8785C level per row from {mode name: level} (fd.flying_qualities(fc).levels)
     if not isinstance(levels, dict):
         raise InputError(f"levels: expected a dict {{mode name: level}}, got {levels!r}")
-    return [_NA if m.name not in levels else
-            ("beyond 3" if levels[m.name] >= 4 else str(int(levels[m.name]))) for m in modes]
+    return [_NA if m.name not in levels else level_name(int(levels[m.name]), "cell")
+            for m in modes]
 
 
 def format_mode_table(modes, decimals: int = 4, levels=None) -> str:

@@ -901,3 +901,16 @@ def test_levels_named_keys_the_levels_by_another_naming_of_the_same_roots(ac):
     assert "roll-spiral" in [m.name for m in fq.modes]
     assert fq.levels_named([m for m in fq.modes if m.name == "roll-spiral"]) == {
         "roll-spiral": fq.levels["roll"]}
+
+
+def test_level_name_is_the_one_level_text():
+    # prose and legends, the explorers' level lines, a table's level column: one function
+    assert [level_name(k) for k in (1, 3, 4, 5)] == ["Level 1", "Level 3", "beyond Level 3",
+                                                     "beyond Level 3"]
+    assert [level_name(k, "short") for k in (2, 4)] == ["L2", "beyond L3"]
+    assert [level_name(k, "cell") for k in (1, 4)] == ["1", "beyond 3"]
+    with pytest.raises(fd.InputError, match="style"):
+        level_name(1, "tiny")
+    fq = fd.flying_qualities(fd.load_aircraft("b747").condition(9).with_static_margin(-0.04))
+    table = fd.format_mode_table(fq.modes, levels=fq.levels)
+    assert "beyond 3" in table.splitlines()[4]  # the third oscillatory row

@@ -12,13 +12,13 @@ import html
 import math
 
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
-from ..flying_qualities import BEYOND_LEVEL_3
+from ..flying_qualities import level_name
 from ..modal import unstable_modes
 
 __all__ = [
     "exact_values", "value_label", "exact_options", "exact_slider", "condition_options",
     "condition_dropdown", "aircraft_choices", "aircraft_dropdown", "levels_checkbox",
-    "LEVELS_CHECKBOX_WIDTH", "level_text", "levels_text", "stability_text",
+    "LEVELS_CHECKBOX_WIDTH", "levels_text", "stability_text",
     "status_html", "with_levels", "category_text", "STABLE_COLOR", "ALERT_COLOR",
 ]
 
@@ -113,16 +113,12 @@ def levels_checkbox(value: bool = False):
                       layout=W.Layout(width=LEVELS_CHECKBOX_WIDTH))
 
 
-def level_text(level: int) -> str:
-    """The explorers' one format of a MIL-F-8785C level: 'L1', 'L2', 'L3', 'beyond L3'."""
-    return "beyond L3" if level >= BEYOND_LEVEL_3 else f"L{int(level)}"
-
-
 def levels_text(levels: dict) -> str:
-    """Short text of mode levels: 'short period L1, phugoid L2' (:func:`level_text`)."""
+    """Short text of mode levels: 'short period L1, phugoid L2' (the short
+    :func:`~flightdyn.flying_qualities.level_name`)."""
     if not levels:
         return "levels: no flight-phase category in the data file"
-    return ", ".join(f"{m} {level_text(v)}" for m, v in levels.items())
+    return ", ".join(f"{m} {level_name(int(v), 'short')}" for m, v in levels.items())
 
 
 def stability_text(modes) -> str:

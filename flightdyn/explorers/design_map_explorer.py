@@ -20,6 +20,7 @@ from ..flying_qualities import (
     LATERAL_MODES,
     flying_qualities,
     flying_qualities_map,
+    level_name,
 )
 from ..ranges import default_sweep, parameter_range
 from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range
@@ -29,7 +30,6 @@ from .controls import (
     exact_options,
     exact_slider,
     exact_values,
-    level_text,
 )
 
 __all__ = ["DesignMapParams", "DesignMapState", "DesignMapExplorer", "design_map", "MAP_POINTS"]
@@ -140,7 +140,7 @@ class DesignMapExplorer(AircraftExplorer):
         parts = []
         for m, lv in levels.items():
             why = f" ({fq.limiting(m).quantity})" if lv > 1 else ""
-            parts.append(f"{m} {level_text(lv)}{why}")
+            parts.append(f"{m} {level_name(int(lv), 'short')}{why}")
         values = f"C_lβ = {a:.3f}, C_nβ = {b:.3f}, Category {cat}"
         colour = ALERT_COLOR if worst > 1 else STABLE_COLOR
         status = (f"<b>{html.escape(values)}</b> — <span style='color:{colour}'>"
@@ -148,7 +148,7 @@ class DesignMapExplorer(AircraftExplorer):
         summary = "\n".join([
             f"{fc.label}: Cl_beta = {a:.4f}, Cn_beta = {b:.4f} (nominal {fc['Cl_beta']:.4f}, "
             f"{fc['Cn_beta']:.4f}), Category {cat}",
-            f"worst lateral level here: {level_text(worst)}; on the map: "
+            f"worst lateral level here: {level_name(int(worst), 'short')}; on the map: "
             f"{100 * lmap.fraction(1):.1f} % Level 1, {100 * lmap.fraction(2):.1f} % Level 2 "
             "or better",
             "lateral levels: " + "; ".join(parts),

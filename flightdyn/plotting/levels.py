@@ -35,6 +35,7 @@ from ..flying_qualities import (
     LevelMap,
     Specification,
     check_mode_category,
+    level_name,
 )
 from ..regions import LevelRegionSet, cap_region_vertices
 from .base import Drawn, mode_color, new_figure
@@ -247,13 +248,14 @@ class CapPlot(Drawn):
 
 
 def _cap_point(fq):
-    """(n/alpha [g/rad], omega_sp [rad/s], CAP [1/(g s^2)]) of a rating: the CAP is the
-    rating's own (:func:`flightdyn.control_anticipation_parameter`, no physics here)."""
+    """(n/alpha [g/rad], omega_sp [rad/s], CAP [1/(g s^2)]) of a rating, all the rating's
+    own (no physics here); omega_sp at 0 where it has none (two real roots of opposite
+    sign: CAP <= 0)."""
     if not isinstance(fq, FlyingQualities):
         raise InputError(f"fq: expected a FlyingQualities (fd.flying_qualities(fc)), got "
                          f"{type(fq).__name__}")
-    cap = fq.cap
-    return fq.n_alpha, math.sqrt(max(cap * fq.n_alpha, 0.0)), cap  # omega_sp^2 = CAP n/alpha
+    w = fq.omega_sp if math.isfinite(fq.omega_sp) else 0.0
+    return fq.n_alpha, w, fq.cap
 
 
 def plot_cap(fq=None, ax=None, category: str | None = None, aircraft_class: str | None = None,
@@ -414,7 +416,7 @@ def plot_design_map(level_map: LevelMap, ax=None, loci=None, boundaries=(),
     ax.set_title(_map_title(level_map), fontsize="medium")
     handles = [Patch(facecolor=LEVEL_COLORS[k], alpha=alpha, hatch=_MAP_HATCHES[k],
                      edgecolor=_HATCH_COLOR, linewidth=0,
-                     label="beyond Level 3" if k == BEYOND_LEVEL_3 else f"Level {k}")
+                     label=level_name(k))
                for k in (1, 2, 3, BEYOND_LEVEL_3)]
     handles.append(Line2D([], [], marker="*", color="k", ls="", ms=10, label="nominal"))
     ax.legend(handles=handles, loc="best", fontsize="small", framealpha=0.85)
