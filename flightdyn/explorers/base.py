@@ -59,6 +59,7 @@ from __future__ import annotations
 
 import abc
 import asyncio
+import functools
 import html
 import threading
 import time
@@ -67,7 +68,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import plotting, response
+from .. import plotting, response, statespace
 from .._checks import number
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from ..errors import DataError, InputError
@@ -77,7 +78,7 @@ from .controls import aircraft_choices, aircraft_dropdown, condition_dropdown, c
 __all__ = [
     "Explorer", "ExplorerState", "AircraftExplorer", "resolve_aircraft", "resolve_condition",
     "in_range", "CACHE_SIZE", "clipped_response", "critical_text", "nearest",
-    "time_windows", "pick", "mode_levels", "default_condition",
+    "time_windows", "pick", "mode_levels", "default_condition", "scaled_plant",
 ]
 
 #: Cell padding of the mode table in the explorer (a widget's HTML gets none of the
@@ -96,6 +97,15 @@ _LONG_WINDOWS = (60.0, 120.0, 180.0, 240.0, 300.0, 400.0, 600.0, 900.0, 1200.0)
 #: Entries of each explorer's per-condition cache (functools.lru_cache on a hashable
 #: FlightCondition): loci, time windows, maps.
 CACHE_SIZE = 64
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
+def scaled_plant(fc: FlightCondition, axis: str):
+    """The condition's scaled plant of ``axis`` (Eqs. 5.59, 5.100), cached per condition:
+    what the explorers that do not change a coefficient (inputs, yaw damper, mode
+    animation) draw from."""
+    build = statespace.longitudinal if axis == "longitudinal" else statespace.lateral
+    return build(fc).scaled()  # Eq. (5.59) / (5.100)
 
 
 def _make_view(figsize, backend: str):

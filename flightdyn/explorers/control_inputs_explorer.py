@@ -22,12 +22,10 @@ from ..errors import InputError
 from ..modal import modes
 from ..report import format_mode_table, mode_table_html
 from ..response import forced_response
-from ..statespace import lateral, longitudinal
-from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range
+from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range, scaled_plant
 from .controls import exact_slider
 
-__all__ = ["INPUTS", "SHAPES", "InputParams", "InputState", "InputExplorer", "control_inputs",
-           "scaled_plants"]
+__all__ = ["INPUTS", "SHAPES", "InputParams", "InputState", "InputExplorer", "control_inputs"]
 
 #: The inputs and the plant each drives.
 INPUTS = {"delta_e": "longitudinal", "delta_T": "longitudinal", "delta_a": "lateral",
@@ -48,12 +46,6 @@ _MARGINS = dict(left=0.1, right=0.985, bottom=0.075, top=0.955, wspace=0.3, hspa
 def _f(x: float, d: int = 5) -> str:
     """Signed fixed decimals without a negative zero."""
     return f"{round(float(x), d) + 0.0:+.{d}f}"
-
-
-@functools.lru_cache(maxsize=CACHE_SIZE)
-def scaled_plants(fc: FlightCondition):
-    """The scaled plants of a condition (Eqs. 5.59, 5.100), cached per condition."""
-    return {"longitudinal": longitudinal(fc).scaled(), "lateral": lateral(fc).scaled()}
 
 
 @dataclass(frozen=True)
@@ -100,7 +92,7 @@ def _scale_responses(fc, input, shape, duration, step):
     """(short, long) of (u, x): the input and the response at amplitude ``step`` [deg or
     %] (cached per condition, input, shape, duration and step)."""
     axis = INPUTS[input]
-    plant = scaled_plants(fc)[axis]
+    plant = scaled_plant(fc, axis)
     out = []
     for T, n in _WINDOWS[axis]:
         t = np.linspace(0.0, T, n)
@@ -178,7 +170,7 @@ class InputExplorer(AircraftExplorer):
         if p.shape not in SHAPES:
             raise InputError(f"shape: expected one of {', '.join(SHAPES)}, got {p.shape!r}")
         axis = INPUTS[p.input]
-        plant = scaled_plants(p.fc)[axis]
+        plant = scaled_plant(p.fc, axis)
         amp = _radians(p.input, p.amplitude)
         out = {}
         for key, (T, n) in zip(("short", "long"), _WINDOWS[axis]):
@@ -231,7 +223,7 @@ class InputExplorer(AircraftExplorer):
         self._sets = {}
         plots = [self.input_plot]
         for axis in ("longitudinal", "lateral"):
-            plant = scaled_plants(s.params.fc)[axis]
+            plant = scaled_plant(s.params.fc, axis)
             a_s = tuple(fig.add_subplot(gs[1 + k, 0], sharex=self._u_axes[0]) for k in range(4))
             a_l = tuple(fig.add_subplot(gs[1 + k, 1], sharex=self._u_axes[1]) for k in range(4))
             z = (s.t_short, np.zeros((s.t_short.size, 4)))

@@ -26,8 +26,7 @@ from ..errors import InputError
 from ..flightpath import FlightPath, flight_path, mode_span
 from ..modal import modes, unstable_modes
 from ..report import format_mode_table, mode_table_html
-from ..statespace import lateral, longitudinal
-from .base import CACHE_SIZE, AircraftExplorer, ExplorerState
+from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, scaled_plant
 from .controls import exact_options, exact_slider
 
 __all__ = ["ModeShapeParams", "ModeShapeState", "ModeShapeExplorer", "mode_animation",
@@ -79,22 +78,18 @@ class ModeShapeState(ExplorerState):
     exaggeration: float
 
 
-def _plant(fc, axis):
-    return (longitudinal(fc) if axis == "longitudinal" else lateral(fc)).scaled()
-
-
 @functools.lru_cache(maxsize=CACHE_SIZE)
 def mode_path(fc: FlightCondition, axis: str, mode: str) -> FlightPath:
     """The explorer's flight path of one mode (cached): amplitude AMPLITUDE, N_FRAMES
     samples over ``mode_span`` (two periods or three time constants, <= 600 s)."""
-    plant = _plant(fc, axis)
+    plant = scaled_plant(fc, axis)
     t = np.linspace(0.0, mode_span(plant, mode), N_FRAMES)
     return flight_path(plant, mode, t, AMPLITUDE)
 
 
 def _mode_names(fc, axis) -> list[str]:
     names = []
-    for m in modes(_plant(fc, axis)):
+    for m in modes(scaled_plant(fc, axis)):
         if m.name not in names:
             names.append(m.name)
     return names
@@ -187,7 +182,7 @@ class ModeShapeExplorer(AircraftExplorer):
     @staticmethod
     def compute(params: ModeShapeParams) -> ModeShapeState:
         fc, axis, mode = params.fc, params.axis, params.mode
-        plant = _plant(fc, axis)
+        plant = scaled_plant(fc, axis)
         ms = modes(plant)
         fp = mode_path(fc, axis, mode)
         k = int(np.argmin(np.abs(fp.t - params.t)))

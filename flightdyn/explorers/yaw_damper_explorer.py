@@ -19,8 +19,7 @@ from ..aircraft import FlightCondition
 from ..errors import InputError
 from ..modal import mode_roots
 from ..report import format_mode_table, mode_table_html
-from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range
-from .control_inputs_explorer import scaled_plants
+from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range, scaled_plant
 from .controls import exact_slider, exact_values, levels_text
 
 __all__ = ["GAIN_RANGE", "WASHOUTS", "YawDamperParams", "YawDamperState", "YawDamperExplorer",
@@ -70,7 +69,7 @@ def _tau(washout: float):
 @functools.lru_cache(maxsize=CACHE_SIZE)
 def _damper_locus(fc, washout):
     """The gain locus, its critical gains and the open-loop doublet response (cached)."""
-    plant = scaled_plants(fc)["lateral"]
+    plant = scaled_plant(fc, "lateral")
     gains = np.linspace(0.0, GAIN_RANGE[0], 301)
     locus = control.gain_locus(plant, gains, washout=_tau(washout))
     crit = tuple(control.gain_critical_values(plant, (0.0, GAIN_RANGE[0]),
@@ -127,7 +126,7 @@ class YawDamperExplorer(AircraftExplorer):
     def compute(params: YawDamperParams) -> YawDamperState:
         p = params
         K, tau = float(p.gain), _tau(p.washout)
-        plant = scaled_plants(p.fc)["lateral"]
+        plant = scaled_plant(p.fc, "lateral")
         locus, crit, open_loop = _damper_locus(p.fc, p.washout)
         ms = control.closed_loop_modes(plant, K, washout=tau)
         category = p.fc.category or "B"
