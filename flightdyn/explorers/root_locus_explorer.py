@@ -127,7 +127,6 @@ class RootLocusExplorer(AircraftExplorer):
     """
 
     title = "root locus"
-    N_LOCUS = N_LOCUS
     REGION_MODES = REGION_MODES
     #: another sweep (parameter, range or condition) or the checkbox redraws all
     redraw_when = ("params.fc", "locus", "params.parameter", "params.levels")

@@ -160,13 +160,8 @@ class LevelRegions(Drawn):
     def legend_handles(self) -> list:
         ps = {lv: ps[0] for lv, ps in self.patches.items() if ps}
         return [Patch(facecolor=p.get_facecolor(), edgecolor=p.get_edgecolor(),
-                      hatch=p.get_hatch(), label=f"{self.mode} Level {lv}")
+                      hatch=p.get_hatch(), label=f"{self.mode} {level_name(lv)}")
                 for lv, p in sorted(ps.items())]
-
-    def remove(self) -> None:
-        for p in self.artists:
-            p.remove()
-        self.patches = {}
 
 
 def plot_level_regions(regions: LevelRegionSet, ax=None, *, alpha: float = 0.35) -> LevelRegions:

@@ -109,7 +109,7 @@ class TimeResponsePlot(Drawn):
         return self.animated
 
     def update(self, result, *, status: str | None = None, unstable: bool | None = None,
-               rescale_t: bool = True, fit=None) -> None:
+               fit=None) -> None:
         """Put new data in the same lines, rescale readably, set the status text.
 
         Parameters
@@ -138,7 +138,7 @@ class TimeResponsePlot(Drawn):
                 unstable = bool(status) and "unstable" in status
         for j, s in enumerate(self.states):
             self.lines[s].set_data(t_arr, x_arr[:, j])
-        if rescale_t and t_arr.size > 1:
+        if t_arr.size > 1:
             xlim = (float(t_arr[0]), float(t_arr[-1]))
             for ax in self.axes:
                 if ax.get_xlim() != xlim:  # unchanged limits: no callbacks, no re-layout
