@@ -108,6 +108,7 @@ from .modal import (
     second_order_roots,
     time_to_damp,
     unstable_modes,
+    unstable_text,
 )
 from .phasors import Phasor, lag_deg, phasor
 from .regions import LevelRegionSet, cap_region_vertices, level_region_vertices, level_regions
@@ -187,7 +188,7 @@ __all__ = [
     "Mode", "modes", "mode_from_eigenvalue", "characteristic_polynomial", "eigen",
     "damping_ratio_and_frequency", "second_order_roots", "period", "time_to_damp",
     "cycles_to_damp", "damping_case",
-    "classify_roots", "PAIR_RTOL", "NEUTRAL_TOL", "mode_roots", "unstable_modes",
+    "classify_roots", "PAIR_RTOL", "NEUTRAL_TOL", "mode_roots", "unstable_modes", "unstable_text",
     "neutral_modes", "find_mode", "mode_vector",
     "STATE_ALIASES", "state_conversion", "as_state_space",
     # approximations

@@ -45,6 +45,7 @@ __all__ = [
     "classify_roots",
     "mode_roots",
     "unstable_modes",
+    "unstable_text",
     "neutral_modes",
     "find_mode",
     "mode_vector",
@@ -267,6 +268,17 @@ def mode_roots(modes) -> tuple[np.ndarray, tuple[str, ...]]:
 def unstable_modes(modes) -> tuple[Mode, ...]:
     """The modes with Re(lambda) > 0 (by :func:`classify_roots` for :func:`modes`)."""
     return tuple(m for m in items_of(modes, Mode, "modes", "Mode values") if m.unstable)
+
+
+def unstable_text(modes) -> str:
+    """'unstable: phugoid, t_double = 12.3 s; spiral, t_double = 61.3 s' for the unstable
+    modes of ``modes`` (:func:`unstable_modes`), '' if there are none: the one status
+    text of the responses, figures and explorers (t_double = ln 2 / xi, Eq. 5.26)."""
+    bad = unstable_modes(modes)
+    if not bad:
+        return ""
+    return "unstable: " + "; ".join(f"{m.name}, t_double = {m.t_double:.3g} s" if m.t_double
+                                    else m.name for m in bad)
 
 
 def neutral_modes(modes) -> tuple[Mode, ...]:

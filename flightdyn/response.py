@@ -40,7 +40,15 @@ import numpy as np
 
 from ._checks import number, readonly
 from .errors import InputError
-from .modal import NEUTRAL_TOL, mode_roots, mode_vector, modes, neutral_modes, unstable_modes
+from .modal import (
+    NEUTRAL_TOL,
+    mode_roots,
+    mode_vector,
+    modes,
+    neutral_modes,
+    unstable_modes,
+    unstable_text,
+)
 from .statespace import StateSpace, as_state_space, state_conversion
 
 __all__ = [
@@ -266,9 +274,7 @@ def _stability(sys: StateSpace) -> tuple[bool, tuple[str, ...], str]:
     ms = modes(sys)  # roots classified by flightdyn.modal.classify_roots
     unstable, neutral = unstable_modes(ms), neutral_modes(ms)
     if unstable:
-        parts = [f"{m.name} (time to double {m.t_double:.3g} s)"  # t_2 = ln 2 / xi, Eq. (5.26)
-                 for m in unstable]
-        return False, tuple(m.name for m in unstable), "unstable: " + "; ".join(parts)
+        return False, tuple(m.name for m in unstable), unstable_text(ms)  # t_2: Eq. (5.26)
     if neutral:
         return True, (), "neutrally stable: " + ", ".join(m.name for m in neutral)
     return True, (), "stable"

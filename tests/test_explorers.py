@@ -838,7 +838,7 @@ def test_table_and_legend_agree_at_every_slider_position(b747, condition, parame
         assert sorted(table_names) == sorted(names), (v, table_names, names)
         for m in s.unstable:
             assert m.name in s.status and m.name in legend
-        assert s.status == controls.stability_text(s.modes)
+        assert s.status == fd.unstable_text(s.modes)
         # the level line names the table's modes; a longitudinal root doubling within 55 s
         # (numpy's eigenvalues) is beyond Level 3 under whatever name the table gives it
         assert list(s.levels) == list(dict.fromkeys(names)), (v, s.levels, names)

@@ -99,7 +99,7 @@ def test_unstable_response_keeps_a_readable_range_and_says_so(fc2):
     assert max(abs(lo), abs(hi)) <= 6.0 * 1.0 * 1.25  # ... the view stays near growth * x0
     assert drawn.clipped
     text = drawn.status.get_text()
-    assert text.startswith("unstable: phugoid") and "time to double" in text
+    assert text.startswith("unstable: phugoid, t_double = ") and text.count("clipped") == 1
     assert "clipped" in text
 
 

@@ -430,7 +430,7 @@ def test_unstable_spiral_condition_10(b747):
         r = simulate(lat10.scaled(), t, x0=mode_initial_condition(lat10.scaled(), "spiral"))
     assert not r.stable and r.unstable_modes == ("spiral",)
     t2 = math.log(2) / spiral.eigenvalue.real
-    assert r.message == f"unstable: spiral (time to double {t2:.3g} s)"
+    assert r.message == f"unstable: spiral, t_double = {t2:.3g} s"
     assert np.all(np.isfinite(r.x))
     # the pure spiral grows as e^{lambda t}: doubled after t2
     k = np.searchsorted(t, t2)
@@ -444,7 +444,7 @@ def test_unstable_negative_static_margin(fc2):
         warnings.simplefilter("error")
         r = simulate(sys, np.linspace(0, 600, 2001), x0=[0, 1.0, 0, 0])
     assert not r.stable and "phugoid" in r.unstable_modes
-    assert r.message.startswith("unstable: phugoid (time to double ")
+    assert r.message.startswith("unstable: phugoid, t_double = ")
     assert np.all(np.isfinite(r.x))
     with pytest.raises(InputError, match="^t: .*overflow"):
         simulate(sys, np.linspace(0, 1e4, 101), x0=[0, 1.0, 0, 0])

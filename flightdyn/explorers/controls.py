@@ -13,12 +13,11 @@ import math
 
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from ..flying_qualities import level_name
-from ..modal import unstable_modes
 
 __all__ = [
     "exact_values", "value_label", "exact_options", "exact_slider", "condition_options",
     "condition_dropdown", "aircraft_choices", "aircraft_dropdown", "levels_checkbox",
-    "LEVELS_CHECKBOX_WIDTH", "levels_text", "stability_text",
+    "LEVELS_CHECKBOX_WIDTH", "levels_text",
     "status_html", "with_levels", "category_text", "STABLE_COLOR", "ALERT_COLOR",
 ]
 
@@ -121,14 +120,6 @@ def levels_text(levels: dict) -> str:
     return ", ".join(f"{m} {level_name(int(v), 'short')}" for m, v in levels.items())
 
 
-def stability_text(modes) -> str:
-    """'' if every mode is stable, else 'unstable: spiral, t_double = 61.3 s; ...' (the
-    unstable ones by :func:`flightdyn.unstable_modes`, i.e. :func:`flightdyn.classify_roots`)."""
-    bad = unstable_modes(modes)
-    if not bad:
-        return ""
-    return "unstable: " + "; ".join(f"{m.name}, t_double = {m.t_double:.3g} s" if m.t_double
-                                    else m.name for m in bad)
 
 
 def status_html(values: str, status: str) -> str:

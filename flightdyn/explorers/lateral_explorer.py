@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import loci, phasors, plotting, regions, response, statespace
 from ..aircraft import FlightCondition
-from ..modal import mode_roots, modes, unstable_modes
+from ..modal import mode_roots, modes, unstable_modes, unstable_text
 from ..ranges import parameter_range
 from ..report import format_mode_table, mode_table_html
 from .base import (
@@ -32,7 +32,6 @@ from .controls import (
     exact_values,
     levels_checkbox,
     levels_text,
-    stability_text,
     status_html,
     value_label,
     with_levels,
@@ -214,7 +213,7 @@ class LateralExplorer(AircraftExplorer):
         ph = phasors.phasor(plant, dr)
         roots, names = mode_roots(ms)
         current_names = {name: _names_at(roots, t) for name, t in tracked.items()}
-        status = stability_text(ms)
+        status = unstable_text(ms)
         table = format_mode_table(ms)
 
         def crit_text(name):

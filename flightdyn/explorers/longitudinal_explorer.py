@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import loci, phasors, plotting, regions, response, statespace
 from ..aircraft import FlightCondition
-from ..modal import mode_roots, modes, unstable_modes
+from ..modal import mode_roots, modes, unstable_modes, unstable_text
 from ..ranges import parameter_range
 from ..report import format_mode_table, mode_table_html
 from .base import (
@@ -32,7 +32,6 @@ from .controls import (
     exact_values,
     levels_checkbox,
     levels_text,
-    stability_text,
     status_html,
     value_label,
     with_levels,
@@ -162,7 +161,7 @@ class LongitudinalExplorer(AircraftExplorer):
         m2 = pick(ms, "phugoid") or ms[-1]
         phs = (phasors.phasor(plant, m1), phasors.phasor(plant, m2))
         roots, names = mode_roots(ms)
-        status = stability_text(ms)
+        status = unstable_text(ms)
         table = format_mode_table(ms)
         crit_text = "; ".join(critical_text(c) for c in crit) or "none"
         lv = mode_levels(fcv, "longitudinal", ms)

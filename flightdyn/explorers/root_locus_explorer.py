@@ -14,7 +14,7 @@ import numpy as np
 from .. import loci, plotting, regions
 from ..aircraft import FlightCondition
 from ..errors import InputError
-from ..modal import mode_roots, modes, unstable_modes
+from ..modal import mode_roots, modes, unstable_modes, unstable_text
 from ..ranges import PARAMETER_AXES, default_sweep, locus_bounds, nominal_value
 from ..report import format_mode_table, mode_table_html
 from ..statespace import lateral, longitudinal
@@ -34,7 +34,6 @@ from .controls import (
     exact_values,
     levels_checkbox,
     levels_text,
-    stability_text,
     status_html,
     value_label,
     with_levels,
@@ -222,7 +221,7 @@ class RootLocusExplorer(AircraftExplorer):
         locus, crit = _sweep(fc, p, start, stop)
         fcv, plant, ms = current_modes(locus, fc, p, v)
         roots, names = mode_roots(ms)
-        status = stability_text(ms)
+        status = unstable_text(ms)
         table = format_mode_table(ms)
         lines = [f"{k + 1}. {critical_text(c)}" for k, c in enumerate(crit)]
         lv = mode_levels(fcv, axis, ms)

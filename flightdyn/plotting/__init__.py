@@ -54,6 +54,7 @@ from .base import (
     state_label,
     status_label,
     sticky_ylim,
+    with_clipped,
 )
 from .flightpath import (
     REAR_VIEW,
@@ -112,7 +113,7 @@ __all__ = [
     "MODE_COLORS", "STATE_COLORS", "STATE_LABELS", "PARAMETER_LABELS", "PARAMETER_TEXT",
     "UNSTABLE_COLOR", "GRID_COLOR", "MODE_LINESTYLES", "mode_color", "mode_linestyle",
     "state_color", "state_label",
-    "parameter_label", "status_label", "nice_ceil", "nice_step", "readable_ylim",
+    "parameter_label", "status_label", "with_clipped", "nice_ceil", "nice_step", "readable_ylim",
     "sticky_ylim", "new_figure", "figure_png", "Drawn", "BlitManager", "as_complex", "as_xy",
     "active_backend", "explorer_figure", "canvas_png", "close_figure",
     # time

@@ -22,11 +22,13 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 
+from ..modal import unstable_text
+
 __all__ = [
     "MODE_COLORS", "STATE_COLORS", "STATE_LABELS", "PARAMETER_LABELS", "PARAMETER_TEXT",
     "UNSTABLE_COLOR", "GRID_COLOR", "MODE_LINESTYLES", "mode_color", "mode_linestyle",
     "state_color", "state_label",
-    "parameter_label", "status_label", "nice_ceil", "nice_step", "readable_ylim",
+    "parameter_label", "status_label", "with_clipped", "nice_ceil", "nice_step", "readable_ylim",
     "sticky_ylim", "new_figure", "figure_png", "Drawn", "BlitManager", "as_complex", "as_xy",
     "active_backend", "explorer_figure", "canvas_png", "close_figure",
 ]
@@ -141,23 +143,23 @@ def status_label(unstable_modes=(), clipped: bool = False) -> str:
 
     Parameters
     ----------
-    unstable_modes : sequence of Mode (anything with ``.name`` and ``.t_double`` [s])
-        or of str (names only).
+    unstable_modes : sequence of Mode (:func:`flightdyn.unstable_text`) or of str (names
+        only).
     clipped : bool
         Append '(y-range clipped)' when the plotted range was limited.
     """
-    parts = []
-    for m in unstable_modes or ():
-        if isinstance(m, str):
-            parts.append(m)
-            continue
-        name = getattr(m, "name", "") or "mode"
-        t2 = getattr(m, "t_double", None)
-        parts.append(f"{name}, t_double = {t2:.3g} s" if t2 else name)
-    if not parts:
-        return ""
-    text = "unstable: " + "; ".join(parts)
-    return text + " (y-range clipped)" if clipped else text
+    items = list(unstable_modes or ())
+    if all(isinstance(m, str) for m in items):  # names only
+        text = "unstable: " + "; ".join(items) if items else ""
+    else:
+        text = unstable_text([m for m in items if not isinstance(m, str)])
+    return with_clipped(text, clipped)
+
+
+def with_clipped(status: str, clipped: bool) -> str:
+    """``status`` with ' (y-range clipped)' when the plotted range was limited (once)."""
+    return status + " (y-range clipped)" if clipped and status and "clipped" not in status \
+        else status
 
 
 def nice_ceil(x: float) -> float:

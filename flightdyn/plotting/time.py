@@ -21,6 +21,7 @@ from .base import (
     state_label,
     status_label,
     sticky_ylim,
+    with_clipped,
 )
 
 __all__ = ["TimeResponsePlot", "TwoTimeScalePlot", "FamilyPlot", "plot_response",
@@ -56,7 +57,7 @@ def _response_status(resp, clipped: bool) -> str:
     """Status text of a Response: its ``message`` when unstable ('unstable: ...')."""
     message = getattr(resp, "message", "")
     if getattr(resp, "stable", True) is False and message:
-        return message + (" (y-range clipped)" if clipped else "")
+        return with_clipped(message, clipped)
     unstable = getattr(resp, "unstable_modes", None)
     if not unstable and getattr(resp, "stable", True) is False:
         unstable = ("a mode",)
@@ -163,8 +164,8 @@ class TimeResponsePlot(Drawn):
                 ax.set_ylim(*ylim)
         if status is None:
             status = _response_status(resp, self.clipped) if resp is not None else ""
-        elif self.clipped and status and "clipped" not in status:
-            status = status + " (y-range clipped)"
+        else:
+            status = with_clipped(status, self.clipped)
         self.status.set_text(status)
         self.status.set_color(UNSTABLE_COLOR if "unstable" in status else "#333333")
 
