@@ -209,3 +209,22 @@ def test_locus_branches_differ_in_line_style_per_mode(axis, parameter, values):
     for n in names:
         if n in legend:
             assert legend[n].get_linestyle() == Line2D([], [], ls=styles[n]).get_linestyle()
+
+
+@pytest.mark.parametrize("axis", ["longitudinal", "lateral"])
+def test_flight_path_histories_stay_apart_and_differ_in_style(axis):
+    """The mode animation's time histories (u/u0, alpha, theta, gamma or beta, phi, psi,
+    chi) take the states' own colours (as every figure), apart under both simulations,
+    and each its own line style (no line told by colour alone)."""
+    from flightdyn.plotting import flightpath as pf
+
+    fc = fd.load_aircraft("b747").condition(2)
+    plant = (fd.longitudinal(fc) if axis == "longitudinal" else fd.lateral(fc)).scaled()
+    mode = "phugoid" if axis == "longitudinal" else "dutch roll"
+    fp = fd.flight_path(plant, mode, np.linspace(0.0, 60.0, 61))
+    lines = plotting.plot_mode_motion(fp).history_lines
+    assert_apart({n: line.get_color() for n, line in lines.items()},
+                 f"{axis} flight-path histories")
+    assert all(line.get_color() == plotting.state_color(n) for n, line in lines.items())
+    styles = [line.get_linestyle() for line in lines.values()]
+    assert styles == [pf.TRACE_STYLES[n] for n in lines] and len(set(styles)) == 4

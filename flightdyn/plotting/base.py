@@ -65,7 +65,8 @@ MODE_LINESTYLES = {
 }
 _OTHER_LINESTYLE = (0, (6, 2, 1, 2, 1, 2))  # dash-dot-dot
 
-#: Colour of each state (scaled and dimensional names share one).
+#: Colour of each state (scaled and dimensional names share one); the flight paths'
+#: kinematic angles gamma, psi, chi too (shown beside u/u0, alpha, theta or beta, phi).
 STATE_COLORS = {
     "u/u0": _BLUE, "u": _BLUE,
     "alpha": _RED, "w": _RED,
@@ -77,6 +78,7 @@ STATE_COLORS = {
     "r": _CYAN,
     "x": _BLUE,
     "xdot": _RED,
+    "gamma": _GREEN, "psi": _CYAN, "chi": _GREEN,
 }
 
 #: Mathtext label of each state name.

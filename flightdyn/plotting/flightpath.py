@@ -42,13 +42,13 @@ from matplotlib.transforms import Affine2D, ScaledTranslation
 
 from ..errors import InputError
 from ..flightpath import FlightPath
-from .base import Drawn, new_figure, nice_step
+from .base import Drawn, new_figure, nice_step, state_color
 
 __all__ = [
     "SIDE_VIEW", "TOP_VIEW", "REAR_VIEW",
     "VerticalPathPlot", "GroundTrackPlot", "RearViewPlot", "ModeMotionPlot",
     "plot_vertical_path", "plot_ground_track", "plot_rear_view", "plot_mode_motion",
-    "nice_exaggeration", "animate_mode", "mode_animation_html",
+    "nice_exaggeration", "animate_mode", "mode_animation_html", "TRACE_STYLES",
 ]
 
 #: Side-view outline [-]: (forward, up), nose at (0.5, 0), length 1.
@@ -68,9 +68,10 @@ REAR_VIEW = np.array(_HALF_REAR + [(-r, u) for r, u in reversed(_HALF_REAR[1:-1]
 _PATH_COLOR = "#1f77b4"
 _SYMBOL_COLOR = "#555555"
 _MARKER_COLOR = "#d62728"
-_TRACE_COLORS = {"u/u0": "#1f77b4", "alpha": "#d62728", "theta": "#9467bd",
-                 "gamma": "#2ca02c", "beta": "#d62728", "phi": "#9467bd", "psi": "#ff7f0e",
-                 "chi": "#2ca02c"}
+#: Line style of each time history, beside its colour (the states' own, STATE_COLORS):
+#: the four lines of one view differ in both
+TRACE_STYLES = {"u/u0": "-", "alpha": "--", "theta": "-.", "gamma": ":",
+                "beta": "-", "phi": "--", "psi": "-.", "chi": ":"}
 _TRACE_LABELS = {"u/u0": r"$u/u_0$ [-]", "alpha": r"$\alpha$ [rad]", "theta": r"$\theta$ [rad]",
                  "gamma": r"$\gamma$ [rad]", "beta": r"$\beta$ [rad]", "phi": r"$\phi$ [rad]",
                  "psi": r"$\psi$ [rad]", "chi": r"$\chi$ [rad]"}
@@ -529,8 +530,8 @@ class ModeMotionPlot(Drawn):
         ax = self.history_ax
         self.history_lines = {}
         for name, values in _traces(fp).items():
-            (line,) = ax.plot(fp.t, values, color=_TRACE_COLORS[name], lw=1.2,
-                              label=_TRACE_LABELS[name])
+            (line,) = ax.plot(fp.t, values, color=state_color(name), ls=TRACE_STYLES[name],
+                              lw=1.2, label=_TRACE_LABELS[name])
             self.history_lines[name] = line
         self.cursor = ax.axvline(fp.t[0], color="black", lw=1.0, zorder=5)
         self.time_text = ax.text(0.99, 0.96, "", transform=ax.transAxes, ha="right",
