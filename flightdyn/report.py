@@ -31,6 +31,9 @@ __all__ = [
 ]
 
 _NA = "-"
+#: The one colour of what is unstable or wrong (an unstable mode's table row, the figures'
+#: unstable status, the explorers' error and alert text); the words carry the meaning.
+ALERT_COLOR = "#b00020"
 
 
 def _modes(modes) -> tuple:
@@ -174,7 +177,7 @@ def mode_table_html(modes, decimals: int = 4, levels=None) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = []
     for m, row in zip(modes, rows):
-        style = ' style="color:#b00020"' if m.eigenvalue.real > 0 else ""
+        style = f' style="color:{ALERT_COLOR}"' if m.eigenvalue.real > 0 else ""
         cells = "".join(f"<td>{html.escape(c)}</td>" for c in row)
         body.append(f"<tr{style}>{cells}</tr>")
     return f"<table class=\"flightdyn-modes\"><tr>{head}</tr>{''.join(body)}</table>"

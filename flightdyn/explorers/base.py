@@ -73,7 +73,13 @@ from .._checks import number
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from ..errors import DataError, InputError
 from ..flying_qualities import flying_qualities
-from .controls import aircraft_choices, aircraft_dropdown, condition_dropdown, condition_options
+from .controls import (
+    ALERT_COLOR,
+    aircraft_choices,
+    aircraft_dropdown,
+    condition_dropdown,
+    condition_options,
+)
 
 __all__ = [
     "Explorer", "ExplorerState", "AircraftExplorer", "resolve_aircraft", "resolve_condition",
@@ -294,8 +300,8 @@ class Explorer(abc.ABC):
             try:
                 state = self.compute(self.params())
             except InputError as exc:  # shown, not raised: an observer cannot raise usefully
-                self.last_error = str(exc)
-                self.status.value = f"<span style='color:#b00020'>{html.escape(str(exc))}</span>"
+                self.last_error = msg = str(exc)
+                self.status.value = f"<span style='color:{ALERT_COLOR}'>{html.escape(msg)}</span>"
                 return
             self._show(state, t0)
 

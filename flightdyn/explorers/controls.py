@@ -13,6 +13,7 @@ import math
 
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from ..flying_qualities import level_name
+from ..report import ALERT_COLOR
 
 __all__ = [
     "exact_values", "value_label", "exact_options", "exact_slider", "condition_options",
@@ -23,7 +24,6 @@ __all__ = [
 
 #: Colours of the status line's verdict (text colour; the words carry the meaning).
 STABLE_COLOR = "#1b5e20"
-ALERT_COLOR = "#b00020"
 #: Width of the "Level regions" checkbox [px]: fits beside a 420 px slider and a dropdown
 #: in the 934 px explorer box (tests/layout_budget.py).
 LEVELS_CHECKBOX_WIDTH = "160px"

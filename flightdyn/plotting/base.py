@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.transforms import Bbox
 
 from ..modal import unstable_text
+from ..report import ALERT_COLOR
 
 __all__ = [
     "MODE_COLORS", "STATE_COLORS", "STATE_LABELS", "PARAMETER_LABELS", "PARAMETER_TEXT",
@@ -106,7 +107,7 @@ PARAMETER_TEXT = {
     "wn": "\u03c9\u2099",
 }
 
-UNSTABLE_COLOR = "#b00020"
+UNSTABLE_COLOR = ALERT_COLOR
 GRID_COLOR = "#b0b0b0"
 
 
