@@ -231,7 +231,7 @@ def _finite(X: np.ndarray, sys: StateSpace, t: np.ndarray) -> np.ndarray:
     return X
 
 
-def free_response(system, x0, t) -> np.ndarray:
+def free_response(system, x0, t, clip: bool = False) -> np.ndarray:
     """Free response x(t) = e^{A (t - t_0)} x0 of x' = A x (Eq. 5.31).
 
     Exact (to rounding: ~1e-13 relative to max |x| on a uniform grid, ~1e-12 on
@@ -248,6 +248,10 @@ def free_response(system, x0, t) -> np.ndarray:
     t : array_like (N,)
         Strictly increasing times [s]. Uniform grids take a fast doubling path;
         any other grid is exact as well.
+    clip : bool
+        What a figure of an unstable plant needs: where the response would overflow,
+        the samples from t[0] + 600 / max Re(lambda) on (e^600 ~ 1e260 times the start)
+        are NaN, and the earlier ones exact, instead of an InputError.
 
     Returns
     -------
@@ -257,15 +261,24 @@ def free_response(system, x0, t) -> np.ndarray:
     Raises
     ------
     InputError
-        Non-square A, x0 of the wrong length, a bad t, non-finite values, or a
-        response that overflows floating point.
+        Non-square A, x0 of the wrong length, a bad t, non-finite values, or (without
+        ``clip``) a response that overflows floating point.
     """
     sys = _system(system)
     t = _grid(t)
     x0 = _vector(x0, sys)
     with np.errstate(over="ignore", invalid="ignore"):
         X = _free(sys.A, x0, t)  # Eq. (5.31): x = e^{A t} x0
-    return _finite(X, sys, t)
+    try:
+        return _finite(X, sys, t)
+    except InputError:
+        if not clip:
+            raise
+    growth = float(np.max(np.linalg.eigvals(sys.A).real))
+    keep = t <= t[0] + 600.0 / max(growth, 1e-12)
+    out = np.full((t.size, sys.n), np.nan)
+    out[keep] = free_response(sys, x0, t[keep])
+    return out
 
 
 # -- stability flag -----------------------------------------------------------------

@@ -488,3 +488,29 @@ def test_bad_input_names_the_argument(lon):
     for call, pattern in cases:
         with pytest.raises(InputError, match=pattern):
             call()
+
+
+def test_free_response_clip_cuts_an_overflowing_response_where_the_fastest_growth_says(fc2):
+    """clip=True (what an explorer's figure of an unstable plant draws): at SM = -0.5 over
+    1e4 s the response would overflow; with clip the samples up to t0 + 600 / max Re(lambda)
+    (numpy's eigenvalues) equal scipy's expm of A t times x0, the later ones are NaN; a
+    response that fits is the same as without clip; bad input is still an InputError."""
+
+    plant = fd.longitudinal(fc2.with_static_margin(-0.5)).scaled()
+    t = np.linspace(0.0, 1e4, 2001)
+    x0 = np.array([0.0, 0.01, 0.0, 0.0])
+    with pytest.raises(InputError, match="overflow"):
+        free_response(plant, x0, t)
+    x = free_response(plant, x0, t, clip=True)
+    growth = np.max(np.linalg.eigvals(np.asarray(plant.A)).real)
+    keep = t <= 600.0 / growth
+    assert 0 < keep.sum() < t.size and np.all(np.isnan(x[~keep]))
+    for k in np.flatnonzero(keep)[:: max(1, keep.sum() // 7)]:
+        ref = scipy.linalg.expm(np.asarray(plant.A) * t[k]) @ x0
+        np.testing.assert_allclose(x[k], ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+    stable = fd.longitudinal(fc2).scaled()
+    t2 = np.linspace(0.0, 100.0, 201)
+    np.testing.assert_array_equal(free_response(stable, x0, t2, clip=True),
+                                  free_response(stable, x0, t2))
+    with pytest.raises(InputError):
+        free_response(plant, [1.0, 2.0], t, clip=True)

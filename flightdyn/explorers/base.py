@@ -68,7 +68,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import plotting, response, statespace
+from .. import plotting, statespace
 from .._checks import number
 from ..aircraft import Aircraft, FlightCondition, available_aircraft, load_aircraft
 from ..errors import DataError, InputError
@@ -83,7 +83,7 @@ from .controls import (
 
 __all__ = [
     "Explorer", "ExplorerState", "AircraftExplorer", "resolve_aircraft", "resolve_condition",
-    "in_range", "CACHE_SIZE", "clipped_response", "critical_text", "nearest",
+    "in_range", "CACHE_SIZE", "critical_text", "nearest",
     "time_windows", "pick", "mode_levels", "default_condition", "scaled_plant",
 ]
 
@@ -407,18 +407,6 @@ def in_range(value, lo: float, hi: float, name: str, what: str = "") -> float:
         extra = f" ({what})" if what else ""
         raise InputError(f"{name}: {v!r} is outside the slider range [{lo:g}, {hi:g}]{extra}")
     return min(max(v, lo), hi)
-
-
-def clipped_response(plant, x0, t):
-    """:func:`flightdyn.free_response`, cut where an unstable mode would overflow (NaN beyond)."""
-    try:
-        return response.free_response(plant, x0, t)
-    except InputError:
-        growth = float(np.max(np.linalg.eigvals(plant.A).real))
-        keep = t <= t[0] + 600.0 / max(growth, 1e-12)
-        out = np.full((t.size, plant.n), np.nan)
-        out[keep] = response.free_response(plant, x0, t[keep])
-        return out
 
 
 def critical_text(c) -> str:

@@ -18,7 +18,6 @@ from .base import (
     CACHE_SIZE,
     AircraftExplorer,
     ExplorerState,
-    clipped_response,
     critical_text,
     in_range,
     mode_levels,
@@ -236,7 +235,8 @@ class LateralExplorer(AircraftExplorer):
         ])
         return LateralState(
             params=params, fc=fcv, plant=plant, modes=ms, x0=x0, t_short=ts, t_long=tl,
-            x_short=clipped_response(plant, x0, ts), x_long=clipped_response(plant, x0, tl),
+            x_short=response.free_response(plant, x0, ts, clip=True),
+            x_long=response.free_response(plant, x0, tl, clip=True),
             phasor=ph, roots=roots, names=names, status=status, unstable=unstable_modes(ms),
             loci=loci_now, current_names=current_names, views=views,
             regions=dr_regions,

@@ -18,7 +18,6 @@ from .base import (
     CACHE_SIZE,
     AircraftExplorer,
     ExplorerState,
-    clipped_response,
     critical_text,
     in_range,
     mode_levels,
@@ -179,8 +178,8 @@ class LongitudinalExplorer(AircraftExplorer):
         ])
         return LongitudinalState(
             params=params, fc=fcv, plant=plant, modes=ms, x0=x0, t_short=t_short,
-            t_long=t_long, x_short=clipped_response(plant, x0, t_short),
-            x_long=clipped_response(plant, x0, t_long),
+            t_long=t_long, x_short=response.free_response(plant, x0, t_short, clip=True),
+            x_long=response.free_response(plant, x0, t_long, clip=True),
             phasors=phs, roots=roots, names=names, status=status, unstable=unstable_modes(ms),
             locus=locus, critical=crit, regions=sp_regions,
             headline=headline, summary=summary, mode_table_text=table,
