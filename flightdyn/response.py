@@ -322,7 +322,7 @@ class Response:
         Names of the unstable modes (as in ``flightdyn.modes``).
     message : str
         'stable', 'neutrally stable: <mode>', or
-        'unstable: <mode> (time to double X s)'.
+        'unstable: <mode>, t_double = X s' (:func:`flightdyn.unstable_text`).
     u0 : float or None
         Trim speed [ft/s] of an aircraft plant, so that :meth:`state` can convert
         between w and alpha = w/u0, v and beta = v/u0, u and u/u0.

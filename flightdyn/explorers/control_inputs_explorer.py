@@ -21,7 +21,6 @@ from ..aircraft import FlightCondition
 from ..errors import InputError
 from ..modal import modes
 from ..report import format_mode_table, mode_table_html
-from ..response import forced_response
 from .base import CACHE_SIZE, AircraftExplorer, ExplorerState, in_range, scaled_plant
 from .controls import exact_slider
 
@@ -96,19 +95,18 @@ def _scale_responses(fc, input, shape, duration, step):
     out = []
     for T, n in _WINDOWS[axis]:
         t = np.linspace(0.0, T, n)
-        u = _signal(shape, t, _radians(input, step), duration)
-        out.append((u[:, None], forced_response(plant, t, {input: u}).x))
+        res = _response(plant, input, shape, t, _radians(input, step), duration)
+        out.append((res.u[:, [plant.inputs.index(input)]], res.x))
     return tuple(out)
 
 
-def _signal(shape, t, amplitude, duration):
-    from ..response import doublet_input, pulse_input, step_input
-
+def _response(plant, input, shape, t, amplitude, duration):
+    """flightdyn.step_response, pulse_response or doublet_response from t = _T0 (the
+    duration: a pulse's width, or each half of a doublet)."""
     if shape == "step":
-        return step_input(t, amplitude, _T0)
-    if shape == "pulse":
-        return pulse_input(t, duration, amplitude, _T0)
-    return doublet_input(t, duration, amplitude, _T0)
+        return control.step_response(plant, input, t, amplitude=amplitude, t0=_T0)
+    respond = control.pulse_response if shape == "pulse" else control.doublet_response
+    return respond(plant, input, t, amplitude=amplitude, width=duration, t0=_T0)
 
 
 class InputExplorer(AircraftExplorer):
@@ -175,9 +173,8 @@ class InputExplorer(AircraftExplorer):
         out = {}
         for key, (T, n) in zip(("short", "long"), _WINDOWS[axis]):
             t = np.linspace(0.0, T, n)
-            u = _signal(p.shape, t, amp, p.duration)
-            res = forced_response(plant, t, {p.input: u})
-            out[key] = (t, u, res.x)
+            res = _response(plant, p.input, p.shape, t, amp, p.duration)
+            out[key] = (t, res.u[:, plant.inputs.index(p.input)], res.x)
         j = plant.inputs.index(p.input)
         zero = not np.any(plant.B[:, j])
         x_long = out["long"][2]
