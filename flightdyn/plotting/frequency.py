@@ -250,7 +250,7 @@ def plot_pole_zero(tf, *, ax=None, grid: bool = True, xlim=None, ylim=None,
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
     ax.set_xlabel(r"Re($s$) [1/s]")
-    ax.set_ylabel(r"Im($s$) [1/s]")
+    ax.set_ylabel(r"Im($s$) [rad/s]")
     ax.set_title(title if title is not None else f"{tf.output}/{tf.input}", fontsize=10)
     ax.legend(loc="best", fontsize=8)
     s_grid = SPlaneGrid(ax) if grid else None

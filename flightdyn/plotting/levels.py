@@ -193,8 +193,8 @@ def plot_level_regions(regions: LevelRegionSet, ax=None, *, alpha: float = 0.35)
     ax, owns = _axes(ax, (6.0, 4.5))
     drawn = LevelRegions(ax, owns, regions, alpha)
     if owns:
-        ax.set_xlabel("Re λ [1/s]")
-        ax.set_ylabel("Im λ [rad/s]")
+        ax.set_xlabel(r"Re($\lambda$) [1/s]")
+        ax.set_ylabel(r"Im($\lambda$) [rad/s]")
         ax.axhline(0, color="0.6", lw=0.6)
         ax.axvline(0, color="0.6", lw=0.6)
         ax.set_xlim(-2.0, 0.5)
@@ -441,8 +441,8 @@ class DesignPointPlot(Drawn):
         ax_s.set_xlim(-1.6, 0.4)
         ax_s.xaxis.set_major_locator(MultipleLocator(0.5))  # 920 px: ticks 0.25 apart crowd
         ax_s.set_ylim(-1.6, 1.6)
-        ax_s.set_xlabel("Re λ [1/s]")
-        ax_s.set_ylabel("Im λ [rad/s]")
+        ax_s.set_xlabel(r"Re($\lambda$) [1/s]")
+        ax_s.set_ylabel(r"Im($\lambda$) [rad/s]")
         ax_s.set_title("(b) lateral roots, Dutch-roll Level 1 / 2 regions", fontsize="medium")
         ax_s.legend(handles=self.regions.legend_handles(), loc="upper left", fontsize="small")
 

@@ -207,7 +207,7 @@ def plot_roots(eigenvalues, *, ax=None, names=None, label: str = "", grid: bool 
     pts = ax.scatter(z.real, z.imag, s=60, marker="X", c=colors, edgecolors="k",
                      linewidths=0.6, zorder=4)
     ax.set_xlabel(r"Re($\lambda$) [1/s]")
-    ax.set_ylabel(r"Im($\lambda$) [1/s]")
+    ax.set_ylabel(r"Im($\lambda$) [rad/s]")
     if title:
         ax.set_title(title, fontsize=10)
     text = ax.text(0.03, 0.96, label, transform=ax.transAxes, ha="left", va="top",
@@ -853,7 +853,7 @@ def plot_root_locus(locus, *, ax=None, zoom_ax=None, zoom="auto", zoom_fraction:
                          bbox=dict(fc="white", ec="none", alpha=0.8, pad=1.5),
                          fontsize=9, zorder=6)
     ax.set_xlabel(r"Re($\lambda$) [1/s]")
-    ax.set_ylabel(r"Im($\lambda$) [1/s]")
+    ax.set_ylabel(r"Im($\lambda$) [rad/s]")
     ax.locator_params(axis="x", nbins=5)
     if zoom_ax is not None and zoom_ax.get_subplotspec() is not None:
         zoom_ax.set_xlabel(r"Re($\lambda$) [1/s]")
